@@ -1,0 +1,146 @@
+//! Golden files of the shipped examples' JSON outputs (issue 10 item 5): `geometry --json`,
+//! `stiffness --json`, `friction --json` and `simulate`'s `summary.json` of every
+//! `examples/*.toml`, and the `results.csv` of a two-case sweep. They pin the user-visible
+//! numbers so that a restructuring (the pipeline move into the library) is checked by them.
+//!
+//! What it proves: the outputs are the same, number for number, as when the files were made.
+//! Numbers are compared exactly (bit for bit after the shortest round-trip print) unless a file
+//! is listed in `TOLERANT` with the relative tolerance its arithmetic change justifies.
+//!
+//! The files were made from commit ee6c6a5 (session 1's landed main), before the move, and are
+//! reviewed: they are the numbers the README and the seed study quote (e.g. paper DTE
+//! peak-to-peak 12.119 µm, dynamic factor 1.721).
+//!
+//! Regenerate (only when an issue changes the physics on purpose, and say so in the commit):
+//!
+//! ```sh
+//! GEARDYN_BLESS=1 cargo test --release -p geardyn-cli --test golden_outputs
+//! ```
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use serde_json::Value;
+
+/// Golden files whose numbers may differ within a relative tolerance, and why. Empty: every
+/// output is bit for bit.
+const TOLERANT: &[(&str, f64)] = &[];
+
+fn golden_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden")
+}
+
+fn examples() -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(common::root().join("examples"))
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().to_string())
+        .filter(|n| n.ends_with(".toml"))
+        .collect();
+    names.sort();
+    names
+}
+
+/// Compares `actual` with the golden file `name`, or writes it when blessing.
+fn check(name: &str, actual: &str) -> Result<(), String> {
+    let path = golden_dir().join(name);
+    if std::env::var_os("GEARDYN_BLESS").is_some() {
+        std::fs::create_dir_all(golden_dir()).unwrap();
+        std::fs::write(&path, actual).unwrap();
+        return Ok(());
+    }
+    let expected = std::fs::read_to_string(&path)
+        .map_err(|e| format!("{name}: no golden file ({e}); make it with GEARDYN_BLESS=1"))?;
+    let rtol = TOLERANT.iter().find(|(n, _)| *n == name).map_or(0.0, |(_, t)| *t);
+    if name.ends_with(".json") {
+        let (e, a): (Value, Value) = (serde_json::from_str(&expected).unwrap(), serde_json::from_str(actual).unwrap());
+        let mut diffs = Vec::new();
+        compare_json(&e, &a, name, rtol, &mut diffs);
+        if diffs.is_empty() {
+            Ok(())
+        } else {
+            Err(diffs.join("\n"))
+        }
+    } else if expected == actual {
+        Ok(())
+    } else {
+        Err(format!("{name}: text differs from the golden file"))
+    }
+}
+
+/// Every difference between two JSON trees, with its path; numbers within `rtol`.
+fn compare_json(e: &Value, a: &Value, path: &str, rtol: f64, diffs: &mut Vec<String>) {
+    match (e, a) {
+        (Value::Object(eo), Value::Object(ao)) => {
+            for (k, ev) in eo {
+                match ao.get(k) {
+                    Some(av) => compare_json(ev, av, &format!("{path}.{k}"), rtol, diffs),
+                    None => diffs.push(format!("{path}.{k}: missing")),
+                }
+            }
+            for k in ao.keys().filter(|k| !eo.contains_key(*k)) {
+                diffs.push(format!("{path}.{k}: new key (bless if intended)"));
+            }
+        }
+        (Value::Array(ea), Value::Array(aa)) if ea.len() == aa.len() => {
+            for (i, (ev, av)) in ea.iter().zip(aa).enumerate() {
+                compare_json(ev, av, &format!("{path}[{i}]"), rtol, diffs);
+            }
+        }
+        (Value::Number(en), Value::Number(an)) => {
+            let (x, y) = (en.as_f64().unwrap(), an.as_f64().unwrap());
+            let close = if rtol == 0.0 { x.to_bits() == y.to_bits() } else { (x - y).abs() <= rtol * x.abs().max(y.abs()) };
+            if !close {
+                diffs.push(format!("{path}: {x:e} → {y:e} (relative {:.2e})", (x - y).abs() / x.abs().max(1e-300)));
+            }
+        }
+        _ if e == a => {}
+        _ => diffs.push(format!("{path}: {e} → {a}")),
+    }
+}
+
+#[test]
+fn the_examples_json_outputs_are_unchanged() {
+    let mut failures = Vec::new();
+    for example in examples() {
+        let stem = example.trim_end_matches(".toml");
+        let case = format!("examples/{example}");
+        for command in ["geometry", "stiffness", "friction"] {
+            let out = common::ok(&[command, &case, "--json"]);
+            if let Err(e) = check(&format!("{stem}.{command}.json"), &out) {
+                failures.push(e);
+            }
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let out_dir = dir.path().to_str().unwrap();
+        common::ok(&["simulate", &case, "--out", out_dir]);
+        let summary = std::fs::read_to_string(dir.path().join("summary.json")).unwrap();
+        if let Err(e) = check(&format!("{stem}.summary.json"), &summary) {
+            failures.push(e);
+        }
+    }
+    assert!(failures.is_empty(), "golden outputs differ:\n{}", failures.join("\n"));
+}
+
+#[test]
+fn a_sweep_gives_the_golden_rows() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("sweep");
+    common::ok(&[
+        "sweep",
+        "examples/paper-crack-35.toml",
+        "--vary",
+        "operating.speed_rpm=1200,3000",
+        "--vary",
+        "fault.0.fraction=0,0.35",
+        "--set",
+        "simulation.revolutions=2",
+        "--jobs",
+        "2",
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    let csv = std::fs::read_to_string(out_dir.join("results.csv")).unwrap();
+    check("paper-crack-35.sweep.results.csv", &csv).unwrap();
+}
