@@ -9,8 +9,8 @@ use std::path::Path;
 use crate::commands::compare::{Comparison, Row};
 use crate::error::{CliError, CliResult};
 use crate::plot::{Figure, Marker, Panel, Series};
-use crate::run_analysis::RunAnalysis;
 use crate::signal_plots::engineering_scale;
+use geardyn_case::analysis::RunAnalysis;
 
 /// The plot file must end in .png or .svg (checked before any work).
 pub fn check_extension(path: &Path) -> CliResult<()> {

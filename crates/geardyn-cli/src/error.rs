@@ -54,18 +54,21 @@ pub enum CliError {
     Usage(String),
 }
 
-/// A case-file key whose value breaks a rule.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("`{key} = {value}`: {rule}; {fix}")]
-pub struct InvalidKey {
-    /// Key path, e.g. `pinion.teeth`.
-    pub key: String,
-    /// The value as the user wrote it (or `(missing)`).
-    pub value: String,
-    /// The rule it breaks.
-    pub rule: String,
-    /// What to do.
-    pub fix: String,
+pub use geardyn_case::InvalidKey;
+
+impl From<geardyn_case::CaseError> for CliError {
+    /// The case model's errors keep their messages; only the exit code is the CLI's.
+    fn from(e: geardyn_case::CaseError) -> Self {
+        use geardyn_case::CaseError as E;
+        match e {
+            E::Io { action, path, source } => CliError::Io { action, path, source },
+            E::Parse { path, message } => CliError::Parse { path, message },
+            E::Override { arg, message } => CliError::Override { arg, message },
+            E::Invalid(k) => CliError::Invalid(k),
+            E::Model { context, source } => CliError::Model { context, source },
+            E::Usage(message) => CliError::Usage(message),
+        }
+    }
 }
 
 impl CliError {

@@ -6,24 +6,15 @@
 // Checks are written `!(x > 0.0)` on purpose: the negation also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-mod case;
 mod commands;
 mod compare_plot;
-mod dynamics_case;
 mod error;
 mod examples;
-mod friction_case;
-mod input;
 mod output;
 mod plot;
 mod report;
-mod run_analysis;
 mod signal_plots;
 mod simulate_plot;
-mod simulation_case;
-mod stiffness_case;
-mod stiffness_report;
-mod summary;
 mod sweep;
 mod sweep_plot;
 mod timeseries;

@@ -5,8 +5,9 @@
 
 use std::path::Path;
 
-use crate::case::Case;
-use crate::commands::simulate::Prepared;
+use geardyn_case::schema::Case;
+use geardyn_case::Prepared;
+
 use crate::error::CliResult;
 use crate::plot::{save, Figure, Marker, Panel, Series};
 
@@ -23,6 +24,17 @@ pub struct Traces {
     pub dte: Vec<f64>,
     /// k, N/m.
     pub k: Vec<f64>,
+}
+
+impl Traces {
+    /// Keeps what the response plot draws of one sample.
+    pub fn push(&mut self, s: &geardyn::dynamics::Sample) {
+        self.t.push(s.t);
+        self.theta1.push(s.theta[0]);
+        self.theta2.push(s.theta[1]);
+        self.dte.push(s.mesh.dte);
+        self.k.push(s.mesh.stiffness);
+    }
 }
 
 /// θ − (a + b t), the least-squares straight line removed.

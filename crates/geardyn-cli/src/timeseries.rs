@@ -1,5 +1,4 @@
-//! The time series of `simulate` (SPEC §6): the channel names (snake_case with units) and the
-//! writers that stream rows to `timeseries.csv` and, on request, `timeseries.npy`, each through
+//! The time series of `simulate` (SPEC §6): the writers that stream rows to `timeseries.csv` and, on request, `timeseries.npy`, each through
 //! an [`AtomicFile`] (renamed into place only when the run completes), so memory does not grow
 //! with the duration.
 //!
@@ -12,79 +11,8 @@
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-use geardyn::dynamics::{ContactMode, Sample};
-
 use crate::error::CliResult;
 use crate::output::{io_error, AtomicFile};
-
-/// Column names for a mesh with `slots` pair slots.
-pub fn columns(slots: usize) -> Vec<String> {
-    let mut c: Vec<String> = [
-        "t_s",
-        "theta1_rad",
-        "theta2_rad",
-        "omega1_rad_s",
-        "omega2_rad_s",
-        "alpha1_rad_s2",
-        "alpha2_rad_s2",
-        "dte_m",
-        "dte_rate_m_s",
-        "k_n_per_m",
-        "mesh_force_n",
-        "pairs",
-        "contact",
-        "friction_torque1_nm",
-        "friction_torque2_nm",
-        "drive_torque_nm",
-        "load_torque_nm",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    for i in 0..slots {
-        c.push(format!("mu_slot{i}"));
-        c.push(format!("v_s_slot{i}_m_s"));
-        c.push(format!("force_slot{i}_n"));
-    }
-    c
-}
-
-/// Contact state as a number: 1 drive flanks, 0 apart, −1 back flanks.
-pub fn contact_code(mode: ContactMode) -> f64 {
-    match mode {
-        ContactMode::Drive => 1.0,
-        ContactMode::Separated => 0.0,
-        ContactMode::Back => -1.0,
-    }
-}
-
-/// The values of one row, in the order of [`columns`].
-pub fn row(s: &Sample, slots: usize, out: &mut Vec<f64>) {
-    out.clear();
-    let m = &s.mesh;
-    out.extend_from_slice(&[
-        s.t,
-        s.theta[0],
-        s.theta[1],
-        s.omega[0],
-        s.omega[1],
-        m.acceleration[0],
-        m.acceleration[1],
-        m.dte,
-        m.dte_rate,
-        m.stiffness,
-        m.mesh_force,
-        m.contacts.len as f64,
-        contact_code(m.mode),
-        m.friction_torque[0],
-        m.friction_torque[1],
-        m.drive_torque,
-        m.load_torque,
-    ]);
-    for i in 0..slots {
-        out.extend_from_slice(&[s.mu_slot[i], s.sliding_slot[i], s.force_slot[i]]);
-    }
-}
 
 /// Streams rows to a CSV file (header row of names; numbers in shortest round-trip form).
 pub struct CsvWriter {
@@ -187,13 +115,5 @@ mod tests {
         let text = std::str::from_utf8(&h[10..]).unwrap();
         assert!(text.starts_with("{'descr': '<f8', 'fortran_order': False, 'shape': (20001, 23), }"));
         assert!(text.ends_with('\n'));
-    }
-
-    #[test]
-    fn columns_carry_units_and_slots() {
-        let c = columns(2);
-        assert_eq!(c[0], "t_s");
-        assert!(c.contains(&"dte_m".to_string()) && c.contains(&"v_s_slot1_m_s".to_string()));
-        assert_eq!(c.len(), 17 + 6);
     }
 }

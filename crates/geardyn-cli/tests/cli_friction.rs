@@ -163,7 +163,19 @@ fn bad_friction_and_lubricant_values_name_key_value_rule_and_fix() {
         "{e}"
     );
     assert!(e.contains("23.1 mPa s"), "{e}");
-    let e = fails(&["friction", p, "--set", ehl, "--set", "lubricant.kinematic_viscosity_mm2_s=27.2"]);
+    // Exclusive keys (SPEC §7): an override of one replaces the other given in the file, …
+    common::ok(&["friction", p, "--set", ehl, "--set", "lubricant.kinematic_viscosity_mm2_s=27.2"]);
+    // … but both given as overrides is still an error.
+    let e = fails(&[
+        "friction",
+        p,
+        "--set",
+        ehl,
+        "--set",
+        "lubricant.kinematic_viscosity_mm2_s=27.2",
+        "--set",
+        "lubricant.dynamic_viscosity_mpa_s=23.1",
+    ]);
     assert!(e.contains("not both"), "{e}");
     let e = fails(&["friction", p, "--set", ehl, "--set", "lubricant.pressure_viscosity_per_gpa=-20"]);
     assert!(e.contains("`lubricant.pressure_viscosity_per_gpa = -20`: must lie in [0, 100) 1/GPa"), "{e}");

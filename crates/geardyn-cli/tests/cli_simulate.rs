@@ -151,10 +151,29 @@ fn bad_solver_settings_are_rejected_with_key_value_rule_and_fix() {
         &["simulation.sample_rate_hz=500"],
         &["simulation.sample_rate_hz = 500", "twice the mesh frequency (380.0 Hz), 760.0 Hz"],
     );
-    bad(&["simulation.duration_s=0.1"], &["given twice", "either duration_s or revolutions"]);
+    bad(
+        &["simulation.duration_s=0.1", "simulation.revolutions=2"],
+        &["given twice", "either duration_s or revolutions"],
+    );
     bad(&["simulation.revolutions=0"], &["simulation.revolutions = 0"]);
-    bad(&["simulation.solver=euler"], &["simulation.solver = \"euler\"", "dopri5", "rk4"]);
+    bad(
+        &["simulation.solver=euler"],
+        &["simulation.solver=euler", "unknown variant `euler`", "dopri5", "rk4"],
+    );
     bad(&["simulation.settle_revolutions=-1"], &["simulation.settle_revolutions = -1"]);
     bad(&["simulation.step"], &["expected KEY=VALUE"]);
     bad(&["simulation.stepsize=1e-6"], &["unknown field", "stepsize"]);
+}
+
+/// SPEC §7: a `--set` of one of two exclusive keys replaces the other (issue 10: the paper case
+/// sets `revolutions`, and `--set simulation.duration_s=0.05` used to fail with "given twice").
+#[test]
+fn a_duration_set_on_the_command_line_replaces_the_files_revolutions() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    ok(&["simulate", "examples/paper.toml", "--set", "simulation.duration_s=0.05", "--out", out]);
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["run"]["duration_s"].as_f64(), Some(0.05));
+    assert_eq!(s["run"]["samples"].as_u64(), Some(5001));
 }

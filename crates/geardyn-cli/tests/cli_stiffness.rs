@@ -241,7 +241,7 @@ fn bad_stiffness_keys_name_key_value_rule_and_fix() {
     fails_with(
         "",
         &["stiffness.model=iso6336", "stiffness.shape=triangle"],
-        &["`stiffness.shape = \"triangle\"`", "\"constant\" (c_γα·b) or \"rectangular\""],
+        &["stiffness.shape=triangle", "unknown variant `triangle`", "expected `constant` or `rectangular`"],
     );
     fails_with("", &["stiffness.model=table"], &["`stiffness.file = (missing)`"]);
     fails_with("", &["stiffness.modle=table"], &["unknown field `modle`"]);

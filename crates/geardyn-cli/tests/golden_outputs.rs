@@ -54,7 +54,8 @@ fn check(name: &str, actual: &str) -> Result<(), String> {
         .map_err(|e| format!("{name}: no golden file ({e}); make it with GEARDYN_BLESS=1"))?;
     let rtol = TOLERANT.iter().find(|(n, _)| *n == name).map_or(0.0, |(_, t)| *t);
     if name.ends_with(".json") {
-        let (e, a): (Value, Value) = (serde_json::from_str(&expected).unwrap(), serde_json::from_str(actual).unwrap());
+        let (e, a): (Value, Value) =
+            (serde_json::from_str(&expected).unwrap(), serde_json::from_str(actual).unwrap());
         let mut diffs = Vec::new();
         compare_json(&e, &a, name, rtol, &mut diffs);
         if diffs.is_empty() {
@@ -90,9 +91,16 @@ fn compare_json(e: &Value, a: &Value, path: &str, rtol: f64, diffs: &mut Vec<Str
         }
         (Value::Number(en), Value::Number(an)) => {
             let (x, y) = (en.as_f64().unwrap(), an.as_f64().unwrap());
-            let close = if rtol == 0.0 { x.to_bits() == y.to_bits() } else { (x - y).abs() <= rtol * x.abs().max(y.abs()) };
+            let close = if rtol == 0.0 {
+                x.to_bits() == y.to_bits()
+            } else {
+                (x - y).abs() <= rtol * x.abs().max(y.abs())
+            };
             if !close {
-                diffs.push(format!("{path}: {x:e} → {y:e} (relative {:.2e})", (x - y).abs() / x.abs().max(1e-300)));
+                diffs.push(format!(
+                    "{path}: {x:e} → {y:e} (relative {:.2e})",
+                    (x - y).abs() / x.abs().max(1e-300)
+                ));
             }
         }
         _ if e == a => {}

@@ -15,7 +15,7 @@ use serde_json::Value;
 
 use crate::error::{CliError, CliResult};
 use crate::output::{io_error, print_stdout};
-use crate::run_analysis::{AnalysisSummary, RunAnalysis, RunAnalyzer};
+use geardyn_case::analysis::{AnalysisSummary, RunAnalysis, RunAnalyzer};
 
 /// The indicators compared, in table order (keys of `summary.json` → `indicators`).
 pub const INDICATORS: &[&str] = &[

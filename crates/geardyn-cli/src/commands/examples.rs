@@ -4,8 +4,8 @@ use std::path::Path;
 
 use crate::error::{CliError, CliResult};
 use crate::examples::EXAMPLES;
-use crate::input::parse_case;
 use crate::output::print_stdout;
+use geardyn_case::load::parse_case;
 
 /// Lists the examples with their one-line description, or prints the one named.
 pub fn run(name: Option<&str>) -> CliResult<()> {

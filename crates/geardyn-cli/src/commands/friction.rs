@@ -14,13 +14,13 @@ use geardyn::geometry::mesh_period;
 use geardyn::{Geometry, MeshStiffness};
 use serde::Serialize;
 
-use crate::case::{Case, StiffnessModelName};
 use crate::error::{CliError, CliResult};
-use crate::friction_case::{friction_model, operating_point, smoothing};
-use crate::input::load_case;
 use crate::output::{print_stdout, write_atomic};
 use crate::plot::{self, Band, Figure, Marker, Panel, Series};
 use crate::report::Table;
+use geardyn_case::friction::{friction_model, operating_point, smoothing};
+use geardyn_case::load::load_case;
+use geardyn_case::schema::{Case, StiffnessModelName};
 
 /// Samples per mesh period of the written curve.
 const SAMPLES_PER_PERIOD: usize = 1000;
@@ -39,7 +39,7 @@ pub struct Outputs<'a> {
 pub fn run(path: &Path, overrides: &[String], outputs: Outputs<'_>) -> CliResult<()> {
     let loaded = load_case(path, overrides)?;
     let case = &loaded.case;
-    let geometry = super::geometry::build(&loaded)?;
+    let geometry = geardyn_case::build_geometry(&loaded)?;
     let stiffness = case.stiffness_options(&loaded, &geometry)?;
     let mesh = MeshStiffness::build(&geometry, &stiffness).map_err(|source| CliError::Model {
         context: "the [stiffness] of the case cannot be built".into(),

@@ -6,24 +6,14 @@
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
-use geardyn::dynamics::{simulate, DynamicsOptions, RunOptions, Sample, TorsionalModel};
-use geardyn::geometry::mesh_frequency;
-use geardyn::solver::Method;
-use geardyn::{Geometry, MeshStiffness, StiffnessOptions, WheelId};
+use geardyn::dynamics::Sample;
+use geardyn_case::channels::row;
+use geardyn_case::{prepare, simulate_observed, Prepared, Run, RunError, Summary};
 
-use crate::case::Case;
-use crate::commands::geometry::build as build_geometry;
-use crate::dynamics_case::dynamics_options;
 use crate::error::{CliError, CliResult};
-use crate::input::{load_case, LoadedCase};
 use crate::output::{print_stdout, write_atomic};
-use crate::report::GeometryReport;
-use crate::run_analysis::{analyzer_for, RunAnalysis};
 use crate::simulate_plot::{response_plot, Traces};
-use crate::simulation_case::{run_options, solver_name, RunContext};
-use crate::stiffness_report::{default_revolutions, StiffnessReport};
-use crate::summary::{DteStats, ForceStats, RunReport, Running, SolverReport, Summary};
-use crate::timeseries::{columns, row, CsvWriter, NpyWriter};
+use crate::timeseries::{CsvWriter, NpyWriter};
 
 /// Command-line switches of `simulate`.
 #[derive(Debug, Clone)]
@@ -36,55 +26,12 @@ pub struct SimulateArgs {
     pub npy: bool,
 }
 
-/// Everything a run needs, built from a case.
-pub struct Prepared {
-    /// The geometry.
-    pub geometry: Geometry,
-    /// The model.
-    pub model: TorsionalModel,
-    /// Duration, sampling, solver.
-    pub run: RunOptions,
-    /// Pinion teeth with a fault (for plot markers).
-    pub faulty_pinion_teeth: Vec<u32>,
-    /// The stiffness options the mesh was built from (faults, scaling).
-    pub stiffness: StiffnessOptions,
-}
-
-/// Builds geometry, stiffness, model and run options of a case.
-pub fn prepare(loaded: &LoadedCase, geometry: Geometry) -> CliResult<Prepared> {
-    let case = &loaded.case;
-    let stiffness = case.stiffness_options(loaded, &geometry)?;
-    let faulty_pinion_teeth = stiffness
-        .faults
-        .iter()
-        .filter_map(|f| match f.location() {
-            (WheelId::Pinion, tooth) => Some(tooth),
-            _ => None,
-        })
-        .collect();
-    let model_error = |context: &str| {
-        let context = context.to_string();
-        move |source| CliError::Model { context: context.clone(), source }
-    };
-    let mesh = MeshStiffness::build(&geometry, &stiffness).map_err(model_error("the mesh stiffness"))?;
-    let options: DynamicsOptions = dynamics_options(case, &geometry)?;
-    let model = TorsionalModel::new(&geometry, mesh, &options).map_err(model_error("the dynamic model"))?;
-    let ctx = RunContext {
-        pinion_speed: options.speed,
-        mesh_frequency: mesh_frequency(geometry.pair.pinion.teeth, options.speed),
-        natural_frequency: model.natural_frequency() / std::f64::consts::TAU,
-    };
-    let run = run_options(&case.simulation, &ctx)?;
-    Ok(Prepared { geometry, model, run, faulty_pinion_teeth, stiffness })
-}
-
 /// Runs the command.
 pub fn run(path: &Path, overrides: &[String], args: &SimulateArgs) -> CliResult<()> {
-    let loaded = load_case(path, overrides)?;
-    let geometry = build_geometry(&loaded)?;
-    let prepared = prepare(&loaded, geometry)?;
+    let loaded = geardyn_case::load::load_case(path, overrides)?;
+    let prepared = prepare(&loaded)?;
     let started = std::time::Instant::now();
-    let summary = write_outputs(&loaded.case, &prepared, args)?;
+    let summary = write_outputs(&prepared, args)?;
     let elapsed = started.elapsed().as_secs_f64();
     let mut text = format!(
         "geardyn simulate — {}\nwrote {}/timeseries.csv ({} rows × {} columns){}, summary.json{}\n",
@@ -124,79 +71,45 @@ fn indicator_line(summary: &Summary) -> String {
     let Some(i) = &summary.indicators else {
         return format!("indicators omitted{notes}\n");
     };
-    let value = |key: &str| match i[key].as_f64() {
+    let value = |v: Option<f64>| match v {
         None => "null".to_string(),
         Some(v) if v.abs() < 0.01 => format!("{v:.2e}"),
         Some(v) => format!("{v:.4}"),
     };
     format!(
         "indicators of the DTE (TSA): crest factor {}, kurtosis {}, FM0 {}, FM4 {}, NA4 {}, energy ratio {}{notes}\n",
-        value("crest_factor"),
-        value("kurtosis"),
-        value("fm0"),
-        value("fm4"),
-        value("na4"),
-        value("energy_ratio")
+        value(i.crest_factor),
+        value(i.kurtosis),
+        value(i.fm0),
+        value(i.fm4),
+        value(i.na4),
+        value(i.energy_ratio)
     )
 }
 
-/// Runs a prepared case without writing any file and returns its summary (the per-case work of
-/// `geardyn sweep`).
-pub fn summarize(case: &Case, p: &Prepared) -> CliResult<Summary> {
-    run_and_write(case, p, None)
-}
-
-fn write_outputs(case: &Case, p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
-    run_and_write(case, p, Some(args))
-}
-
-/// Runs the model; with `args`, streams the time series to its files, then writes the summary
-/// and plots. Without, only the summary is computed.
-fn run_and_write(case: &Case, p: &Prepared, args: Option<&SimulateArgs>) -> CliResult<Summary> {
+/// Runs the case with the time series streamed to its files (an observer of the library's run),
+/// then writes the summary and, when asked, the plots.
+fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
     let slots = p.model.mesh.kinematics.slots;
-    let names = columns(slots);
-    let grid =
-        p.run.grid().map_err(|source| CliError::Model { context: "the output grid".into(), source })?;
-    let mut csv = match args {
-        Some(a) => Some(CsvWriter::create(&a.out.join("timeseries.csv"), &names)?),
-        None => None,
+    let names: Vec<String> = p.channels().into_iter().map(|c| c.name).collect();
+    let count = p.sample_count()?;
+    let mut csv = CsvWriter::create(&args.out.join("timeseries.csv"), &names)?;
+    let mut npy = match args.npy {
+        true => Some(NpyWriter::create(&args.out.join("timeseries.npy"), count, names.len())?),
+        false => None,
     };
-    let mut npy = match args {
-        Some(a) if a.npy => Some(NpyWriter::create(&a.out.join("timeseries.npy"), grid.count, names.len())?),
-        _ => None,
-    };
-    let want_plot = args.is_some_and(|a| a.plot);
-    let mut analyzer = analyzer_for(case, p, usize::try_from(grid.count).unwrap_or(0))?;
-    let progress = if args.is_some() { progress_bar(grid.count) } else { None };
-    let (mut dte, mut force) = (Running::default(), Running::default());
+    let progress = progress_bar(count);
     let mut plot = Traces::default();
     let mut values = Vec::with_capacity(names.len());
-    let mut failure: Option<CliError> = None;
     let mut written = 0u64;
-    let sink = |s: &Sample| {
-        if failure.is_some() {
-            return;
+    let observe = |s: &Sample| -> CliResult<()> {
+        row(s, slots, &mut values);
+        csv.write(&values)?;
+        if let Some(n) = npy.as_mut() {
+            n.write(&values)?;
         }
-        if csv.is_some() || npy.is_some() {
-            row(s, slots, &mut values);
-        }
-        let result = csv
-            .as_mut()
-            .map_or(Ok(()), |c| c.write(&values))
-            .and_then(|_| npy.as_mut().map_or(Ok(()), |n| n.write(&values)));
-        if let Err(e) = result {
-            failure = Some(e);
-            return;
-        }
-        dte.push(s.mesh.dte);
-        force.push(s.mesh.mesh_force);
-        analyzer.push_sample(s);
-        if want_plot {
-            plot.t.push(s.t);
-            plot.theta1.push(s.theta[0]);
-            plot.theta2.push(s.theta[1]);
-            plot.dte.push(s.mesh.dte);
-            plot.k.push(s.mesh.stiffness);
+        if args.plot {
+            plot.push(s);
         }
         written += 1;
         if let Some(bar) = &progress {
@@ -204,37 +117,31 @@ fn run_and_write(case: &Case, p: &Prepared, args: Option<&SimulateArgs>) -> CliR
                 bar.set_position(written);
             }
         }
+        Ok(())
     };
-    let stats = simulate(&p.model, &p.run, sink)
-        .map_err(|source| CliError::Model { context: "the simulation".into(), source })?;
+    let run: Run = simulate_observed(p, observe).map_err(|e| match e {
+        RunError::Case(e) => CliError::from(e),
+        RunError::Observer(e) => e,
+    })?;
     if let Some(bar) = progress {
         bar.finish_and_clear();
     }
-    if let Some(e) = failure {
-        return Err(e);
-    }
-    if let Some(c) = csv {
-        c.commit()?;
-    }
+    csv.commit()?;
     if let Some(n) = npy {
         n.commit()?;
     }
-    let analysis = analyzer.finish();
-    let summary = make_summary(case, p, stats, &dte, &force, written, names, &analysis);
-    if let Some(a) = args {
-        let json = serde_json::to_string_pretty(&summary).expect("a summary of finite numbers serialises");
-        write_atomic(&a.out.join("summary.json"), format!("{json}\n").as_bytes())?;
-        if a.plot {
-            response_plot(case, p, &plot, &a.out)?;
-            analysis_plots(&analysis, &a.out)?;
-        }
+    let json = serde_json::to_string_pretty(&run.summary).expect("a summary of finite numbers serialises");
+    write_atomic(&args.out.join("summary.json"), format!("{json}\n").as_bytes())?;
+    if args.plot {
+        response_plot(&p.case, p, &plot, &args.out)?;
+        analysis_plots(&run.analysis, &args.out)?;
     }
-    Ok(summary)
+    Ok(run.summary)
 }
 
 /// DIR/spectrum.{png,svg} (mesh harmonics and sidebands marked) and DIR/tsa.{png,svg} (the
 /// faulty tooth marked) of the run's analysis, when there is one.
-fn analysis_plots(run: &RunAnalysis, dir: &Path) -> CliResult<()> {
+fn analysis_plots(run: &geardyn_case::RunAnalysis, dir: &Path) -> CliResult<()> {
     let Some(a) = &run.analysis else { return Ok(()) };
     let name = "dte_m";
     for (stem, figure) in [
@@ -259,51 +166,4 @@ fn progress_bar(count: u64) -> Option<indicatif::ProgressBar> {
         bar.set_style(style);
     }
     Some(bar)
-}
-
-#[allow(clippy::too_many_arguments)]
-fn make_summary(
-    case: &Case,
-    p: &Prepared,
-    stats: geardyn::solver::SolverStats,
-    dte: &Running,
-    force: &Running,
-    samples: u64,
-    columns: Vec<String>,
-    analysis: &RunAnalysis,
-) -> Summary {
-    let static_force = p.model.static_mesh_force();
-    let (rtol, atol, step_s) = match p.run.solver.method {
-        Method::DormandPrince { rtol, atol } => (Some(rtol), Some(atol), None),
-        Method::Rk4 { step } => (None, None, Some(step)),
-    };
-    Summary {
-        geometry: GeometryReport::new(&p.geometry, p.model.nominal_speed),
-        stiffness: stiffness_report(p),
-        solver: SolverReport { method: solver_name(&case.simulation).to_string(), rtol, atol, step_s, stats },
-        dte_m: DteStats::from(dte),
-        mesh_force_n: ForceStats { mean: force.mean(), max: force.max(), min: force.min(), static_force },
-        dynamic_factor: force.max() / static_force,
-        indicators: analysis.indicators.map(|i| serde_json::to_value(i).expect("indicators serialise")),
-        analysis: Some(analysis.summary.clone()),
-        run: RunReport {
-            settle_s: p.run.settle,
-            duration_s: p.run.duration,
-            sample_rate_hz: p.run.sample_rate,
-            samples,
-            natural_frequency_hz: p.model.natural_frequency() / std::f64::consts::TAU,
-            damping_coefficient_n_s_per_m: p.model.damping_coefficient,
-            columns,
-        },
-    }
-}
-
-/// The `stiffness` object of summary.json: the report of `geardyn stiffness --json` over the span
-/// it takes by default (one pinion revolution, or one gear revolution with a gear fault).
-fn stiffness_report(p: &Prepared) -> serde_json::Value {
-    let faults = &p.stiffness.faults;
-    let revolutions = default_revolutions(&p.geometry, faults);
-    let report =
-        StiffnessReport::new(&p.geometry, &p.model.mesh, faults, revolutions, p.stiffness.mean.is_some());
-    serde_json::to_value(report).expect("a report of finite numbers serialises")
 }

@@ -18,10 +18,10 @@ use std::path::Path;
 use geardyn::{Geometry, MeshStiffness, StiffnessOptions};
 
 use crate::error::{CliError, CliResult};
-use crate::input::load_case;
 use crate::output::{print_stdout, write_atomic};
 use crate::plot::{save, Band, Figure, Panel, Series};
-use crate::stiffness_report::{crack_table, default_revolutions, StiffnessReport, SAMPLES_PER_PERIOD};
+use geardyn_case::load::load_case;
+use geardyn_case::stiffness_report::{crack_table, default_revolutions, StiffnessReport, SAMPLES_PER_PERIOD};
 
 /// Command-line options of `geardyn stiffness`.
 #[derive(Debug, Clone, Default)]
@@ -41,7 +41,7 @@ pub struct StiffnessArgs {
 /// Runs the command.
 pub fn run(path: &Path, overrides: &[String], args: &StiffnessArgs) -> CliResult<()> {
     let loaded = load_case(path, overrides)?;
-    let geometry = super::geometry::build(&loaded)?;
+    let geometry = geardyn_case::build_geometry(&loaded)?;
     let options = loaded.case.stiffness_options(&loaded, &geometry)?;
     let mesh = MeshStiffness::build(&geometry, &options).map_err(|source| CliError::Model {
         context: format!("the mesh stiffness of `{}`", path.display()),
@@ -71,7 +71,7 @@ pub fn run(path: &Path, overrides: &[String], args: &StiffnessArgs) -> CliResult
 }
 
 /// The span in pinion revolutions (see the module text).
-fn span(case: &crate::case::Case, geometry: &Geometry, given: Option<f64>) -> CliResult<f64> {
+fn span(case: &geardyn_case::schema::Case, geometry: &Geometry, given: Option<f64>) -> CliResult<f64> {
     if let Some(r) = given {
         if !(r.is_finite() && r > 0.0 && r <= 1000.0) {
             return Err(CliError::Usage(format!(

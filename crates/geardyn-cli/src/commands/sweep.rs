@@ -4,65 +4,26 @@
 
 use std::path::Path;
 
-use crate::case::Case;
-use crate::commands::geometry::build as build_geometry;
-use crate::commands::simulate::{prepare, summarize};
+use geardyn_case::schema::Case;
+use geardyn_case::{prepare, simulate, LoadedCase, SUMMARY_COLUMNS};
+
 use crate::error::CliResult;
-use crate::input::LoadedCase;
 use crate::output::print_stdout;
 use crate::sweep::{self, SweepOptions};
 
-/// The summary scalars of a results row: paths into `summary.json`, also the column names.
-pub const COLUMNS: &[&str] = &[
-    "dte_m.mean",
-    "dte_m.rms",
-    "dte_m.peak_to_peak",
-    "mesh_force_n.mean",
-    "mesh_force_n.max",
-    "mesh_force_n.min",
-    "dynamic_factor",
-    "stiffness.mean_n_per_m",
-    "stiffness.max_reduction_percent",
-    "indicators.rms",
-    "indicators.peak",
-    "indicators.crest_factor",
-    "indicators.kurtosis",
-    "indicators.fm0",
-    "indicators.fm4",
-    "indicators.m6a",
-    "indicators.m8a",
-    "indicators.na4",
-    "indicators.energy_ratio",
-    "solver.steps",
-    "solver.rejected_steps",
-    "solver.rhs_calls",
-    "solver.events",
-    "run.natural_frequency_hz",
-];
-
-/// Simulates one case and picks the [`COLUMNS`] out of its summary (missing or null ones stay
-/// empty in the CSV).
+/// Simulates one case and returns the summary scalars of its results row (missing or null ones
+/// stay empty in the CSV).
 fn run_case(case: &Case, path: &Path) -> Result<Vec<(String, f64)>, String> {
     let loaded = LoadedCase { case: case.clone(), path: path.to_path_buf() };
-    let summary = build_geometry(&loaded)
-        .and_then(|g| prepare(&loaded, g))
-        .and_then(|p| summarize(case, &p))
-        .map_err(|e| e.to_string())?;
-    let json = serde_json::to_value(&summary).map_err(|e| e.to_string())?;
-    Ok(COLUMNS
-        .iter()
-        .filter_map(|c| {
-            let v = c.split('.').try_fold(&json, |v, k| v.get(k))?.as_f64()?;
-            Some((c.to_string(), v))
-        })
-        .collect())
+    let run = prepare(&loaded).and_then(|p| simulate(&p)).map_err(|e| e.to_string())?;
+    Ok(run.summary.scalars().into_iter().filter_map(|(c, v)| Some((c.to_string(), v?))).collect())
 }
 
 /// Runs the command and prints what it did; with `plot`, plots the results.
 pub fn run(options: &SweepOptions, plot: Option<&Path>) -> CliResult<()> {
-    let outcome = sweep::run(options, COLUMNS, &run_case)?;
+    let outcome = sweep::run(options, SUMMARY_COLUMNS, &run_case)?;
     if let Some(file) = plot {
-        let base = crate::input::load_case(&options.case, &options.overrides)?;
+        let base = geardyn_case::load::load_case(&options.case, &options.overrides)?;
         let z1 = base.case.gear_pair()?.pinion.teeth;
         let keys: Vec<String> = options
             .varies

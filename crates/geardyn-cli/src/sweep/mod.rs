@@ -3,7 +3,6 @@
 //! case written atomically as it finishes; a re-run skips finished cases; a failing case is
 //! recorded with its error and does not stop the sweep; `results.csv` holds one row per case.
 
-pub mod plan;
 pub mod store;
 
 use std::path::{Path, PathBuf};
@@ -11,11 +10,11 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
-use crate::case::Case;
 use crate::error::{CliError, CliResult};
-use crate::input::parse_case;
 use crate::output::io_error;
-use plan::{expand, parse_vary, PlannedCase, Shard};
+use geardyn_case::load::parse_case;
+use geardyn_case::schema::Case;
+use geardyn_case::sweep::{expand, parse_vary, PlannedCase, Shard};
 use store::{CaseResult, Manifest, SweepDir};
 
 /// What a sweep runs per case: the summary scalars `(column, value)` or the reason it failed.
@@ -59,7 +58,7 @@ pub fn run(options: &SweepOptions, columns: &[&str], runner: &Runner) -> CliResu
     let text =
         std::fs::read_to_string(&options.case).map_err(|e| io_error("read case file", &options.case, e))?;
     parse_case(&text, &options.case, &options.overrides)?; // the base case must be well-formed
-    let varies = options.varies.iter().map(|v| parse_vary(v)).collect::<CliResult<Vec<_>>>()?;
+    let varies = options.varies.iter().map(|v| parse_vary(v)).collect::<Result<Vec<_>, _>>()?;
     for (i, v) in varies.iter().enumerate() {
         if varies[..i].iter().any(|w| w.key == v.key) {
             return Err(CliError::Usage(format!(

@@ -12,9 +12,9 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::plan::{PlannedCase, Shard, Vary};
 use crate::error::{CliError, CliResult};
 use crate::output::{io_error, write_atomic};
+use geardyn_case::sweep::{PlannedCase, Shard, Vary};
 
 /// What a sweep is: a re-run into the same directory must match it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -161,8 +161,8 @@ impl SweepDir {
 
 #[cfg(test)]
 mod tests {
-    use super::super::plan::expand;
     use super::*;
+    use geardyn_case::sweep::expand;
 
     fn manifest() -> Manifest {
         Manifest {

@@ -5,8 +5,8 @@
 use geardyn::dynamics::RunOptions;
 use geardyn::solver::{Method, SolverOptions};
 
-use crate::case::{invalid, SimulationSection};
 use crate::error::InvalidKey;
+use crate::schema::{invalid, SimulationSection, SolverName};
 
 /// Written duration when neither `duration_s` nor `revolutions` is given, pinion revolutions.
 pub const DEFAULT_REVOLUTIONS: f64 = 4.0;
@@ -26,11 +26,6 @@ pub struct RunContext {
     pub mesh_frequency: f64,
     /// Natural frequency of the mesh mode √(k̄/m_e)/2π, Hz.
     pub natural_frequency: f64,
-}
-
-/// The solver's name in the case file.
-pub fn solver_name(section: &SimulationSection) -> &str {
-    section.solver.as_deref().unwrap_or("dopri5")
 }
 
 fn positive_key(key: &str, value: f64, fix: &str) -> Result<f64, InvalidKey> {
@@ -111,8 +106,8 @@ fn sample_rate(s: &SimulationSection, ctx: &RunContext) -> Result<f64, InvalidKe
 
 fn method(s: &SimulationSection, ctx: &RunContext) -> Result<Method, InvalidKey> {
     let period = 1.0 / ctx.natural_frequency;
-    match solver_name(s) {
-        "dopri5" => {
+    match s.solver() {
+        SolverName::Dopri5 => {
             let rtol = s.rtol.unwrap_or(1e-8);
             if !(rtol > 0.0 && rtol < 1.0) {
                 return Err(invalid(
@@ -129,7 +124,7 @@ fn method(s: &SimulationSection, ctx: &RunContext) -> Result<Method, InvalidKey>
             )?;
             Ok(Method::DormandPrince { rtol, atol })
         }
-        "rk4" => {
+        SolverName::Rk4 => {
             let step = s.step_s.unwrap_or(period / 40.0);
             let step = positive_key("simulation.step_s", step, "give the RK4 step in seconds, e.g. 2e-6")?;
             if step > period / 4.0 {
@@ -145,11 +140,5 @@ fn method(s: &SimulationSection, ctx: &RunContext) -> Result<Method, InvalidKey>
             }
             Ok(Method::Rk4 { step })
         }
-        other => Err(invalid(
-            "simulation.solver",
-            format!("\"{other}\""),
-            "must be \"dopri5\" (adaptive Dormand–Prince 5(4)) or \"rk4\" (fixed step)",
-            "use solver = \"dopri5\" unless you need a fixed step",
-        )),
     }
 }

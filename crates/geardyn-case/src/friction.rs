@@ -5,8 +5,8 @@
 use geardyn::friction::{FlankContact, FrictionModel, Lubricant, OperatingPoint};
 use geardyn::Geometry;
 
-use crate::case::{invalid, positive, required, Case, FrictionModelName, LubricantSection};
-use crate::error::{CliError, CliResult, InvalidKey};
+use crate::error::{CaseError, CaseResult, InvalidKey};
+use crate::schema::{invalid, positive, required, Case, FrictionModelName, LubricantSection};
 
 /// The oil of `[lubricant]` in SI units.
 pub fn lubricant(section: &LubricantSection) -> Result<Lubricant, InvalidKey> {
@@ -104,7 +104,7 @@ pub fn smoothing(case: &Case) -> Result<Option<f64>, InvalidKey> {
 }
 
 /// The friction model of `[friction]` (with `[lubricant]` and the geometry where it needs them).
-pub fn friction_model(case: &Case, geometry: &Geometry) -> CliResult<FrictionModel> {
+pub fn friction_model(case: &Case, geometry: &Geometry) -> CaseResult<FrictionModel> {
     let f = &case.friction;
     if f.model != FrictionModelName::Coulomb {
         if let Some(mu) = f.coefficient {
@@ -117,7 +117,8 @@ pub fn friction_model(case: &Case, geometry: &Geometry) -> CliResult<FrictionMod
             .into());
         }
     }
-    let library = |source| CliError::Model { context: "the [friction] model cannot be built".into(), source };
+    let library =
+        |source| CaseError::Model { context: "the [friction] model cannot be built".into(), source };
     let flank = FlankContact::from_geometry(geometry);
     Ok(match f.model {
         FrictionModelName::None => FrictionModel::None,

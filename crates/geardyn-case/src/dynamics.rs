@@ -5,12 +5,12 @@ use geardyn::dynamics::{Damping, DampingModel, Drive, DynamicsOptions, Load, Rip
 use geardyn::friction::{BearingFriction, FrictionModel};
 use geardyn::Geometry;
 
-use crate::case::{invalid, non_negative, positive, required, Case, DampingModelName, DriveName, LoadName};
-use crate::error::{CliResult, InvalidKey};
-use crate::friction_case;
+use crate::error::{CaseResult, InvalidKey};
+use crate::friction;
+use crate::schema::{invalid, non_negative, positive, required, Case, DampingModelName, DriveName, LoadName};
 
 /// The dynamic-model options of a case with its geometry.
-pub fn dynamics_options(case: &Case, geometry: &Geometry) -> CliResult<DynamicsOptions> {
+pub fn dynamics_options(case: &Case, geometry: &Geometry) -> CaseResult<DynamicsOptions> {
     let speed = case.pinion_speed()?;
     let op = &case.operating;
     let torque =
@@ -132,9 +132,9 @@ fn drive(case: &Case, speed: f64, torque: f64) -> Result<Drive, InvalidKey> {
     })
 }
 
-/// The flank friction model and its direction smoothing (built by [`crate::friction_case`]).
-fn friction(case: &Case, geometry: &Geometry) -> CliResult<(FrictionModel, Option<f64>)> {
-    Ok((friction_case::friction_model(case, geometry)?, friction_case::smoothing(case)?))
+/// The flank friction model and its direction smoothing (built by [`crate::friction`]).
+fn friction(case: &Case, geometry: &Geometry) -> CaseResult<(FrictionModel, Option<f64>)> {
+    Ok((friction::friction_model(case, geometry)?, friction::smoothing(case)?))
 }
 
 fn bearing(case: &Case) -> Result<Option<BearingFriction>, InvalidKey> {

@@ -2,7 +2,7 @@
 //! cases, numbered in a fixed order (the first `--vary` varies slowest), and the slice of it
 //! that a `--shard i/N` runs.
 
-use crate::error::{CliError, CliResult};
+use crate::error::{CaseError, CaseResult};
 
 /// One `--vary` option: a key path and its values, as the `--set` text of each value.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -15,8 +15,8 @@ pub struct Vary {
 
 /// Parses `KEY=v1,v2,...` or `KEY=start:stop:count` (count values evenly spaced from start to
 /// stop inclusive).
-pub fn parse_vary(arg: &str) -> CliResult<Vary> {
-    let fail = |message: String| CliError::Usage(format!("--vary {arg}: {message}"));
+pub fn parse_vary(arg: &str) -> CaseResult<Vary> {
+    let fail = |message: String| CaseError::Usage(format!("--vary {arg}: {message}"));
     let (key, list) = arg.split_once('=').ok_or_else(|| {
         fail(
             "expected KEY=v1,v2,... or KEY=start:stop:count, e.g. --vary operating.speed_rpm=600:6000:10"
@@ -115,9 +115,9 @@ impl Shard {
     pub const ALL: Shard = Shard { index: 0, count: 1 };
 
     /// Parses `i/N`.
-    pub fn parse(arg: &str) -> CliResult<Shard> {
+    pub fn parse(arg: &str) -> CaseResult<Shard> {
         let fail = || {
-            CliError::Usage(format!(
+            CaseError::Usage(format!(
                 "--shard {arg}: expected i/N with 0 ≤ i < N, e.g. --shard 0/4 (the first of four slices); \
                  in a Slurm array use --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT"
             ))

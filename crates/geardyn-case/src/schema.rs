@@ -1,5 +1,6 @@
-//! The case file (SPEC §7): serde structs in the user's engineering units, and their
-//! conversion to the library's SI types. Every section denies unknown keys, so a typo is an
+//! The case schema (SPEC §7): serde structs in the user's engineering units, and their
+//! conversion to the library's SI types. A case comes from TOML text or any serde value (a
+//! Python dict) with the same keys. Every section denies unknown keys, so a typo is an
 //! error and never silently ignored. Keys not given take the defaults documented on each field.
 
 use geardyn::{BasicRack, GearPair, InertiaMethod, Wheel};
@@ -214,7 +215,7 @@ pub struct StiffnessSection {
     /// CSV file of the `table` model (relative to the case file).
     pub file: Option<String>,
     /// Shape of the `iso6336` stiffness: `constant` (default) or `rectangular`.
-    pub shape: Option<String>,
+    pub shape: Option<IsoShapeName>,
 }
 
 impl Default for StiffnessSection {
@@ -417,14 +418,53 @@ pub struct SimulationSection {
     pub settle_revolutions: Option<f64>,
     /// Output sample rate, Hz.
     pub sample_rate_hz: Option<f64>,
-    /// `dopri5` or `rk4`.
-    pub solver: Option<String>,
+    /// `dopri5` (default) or `rk4`.
+    pub solver: Option<SolverName>,
     /// Relative tolerance of the adaptive solver.
     pub rtol: Option<f64>,
     /// Absolute tolerance of the adaptive solver.
     pub atol: Option<f64>,
     /// Step of the fixed-step solver, s.
     pub step_s: Option<f64>,
+}
+
+/// Names of the integrators (SPEC §5.4).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SolverName {
+    /// Adaptive Dormand–Prince 5(4) with dense output.
+    #[default]
+    Dopri5,
+    /// Classical Runge–Kutta 4 with a fixed step.
+    Rk4,
+}
+
+impl SolverName {
+    /// The name as written in the case file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SolverName::Dopri5 => "dopri5",
+            SolverName::Rk4 => "rk4",
+        }
+    }
+}
+
+impl SimulationSection {
+    /// The solver (default `dopri5`).
+    pub fn solver(&self) -> SolverName {
+        self.solver.unwrap_or_default()
+    }
+}
+
+/// Shapes of the `iso6336` stiffness.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum IsoShapeName {
+    /// c_γα·b, constant.
+    #[default]
+    Constant,
+    /// c′·b in single contact, 1.75 c′·b in double contact.
+    Rectangular,
 }
 
 // ---- conversion to the library's SI types ---------------------------------------------
@@ -595,7 +635,7 @@ impl Default for AnalysisSection {
             signal: AnalysisSignalName::Dte,
             sensor_noise_rms_m: 0.0,
             noise_seed: 1,
-            max_revolutions: crate::run_analysis::default_max_revolutions(),
+            max_revolutions: crate::analysis::default_max_revolutions(),
         }
     }
 }

@@ -28,9 +28,9 @@ use geardyn::signal::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::case::{AnalysisSection, AnalysisSignalName, Case};
-use crate::commands::simulate::Prepared;
-use crate::error::{CliError, CliResult};
+use crate::error::{CaseError, CaseResult};
+use crate::pipeline::Prepared;
+use crate::schema::{AnalysisSection, AnalysisSignalName, Case};
 
 thread_local! {
     /// FFT plans reused by every run on this thread (a sweep's worker analyses many records
@@ -130,10 +130,10 @@ pub struct RunAnalyzer {
 
 /// The settings of a case's analysis (before any sample): from the `[analysis]` section, the
 /// geometry and the run's sample rate.
-pub fn settings(section: &AnalysisSection, p: &Prepared) -> CliResult<AnalysisSummary> {
+pub fn settings(section: &AnalysisSection, p: &Prepared) -> CaseResult<AnalysisSummary> {
     let noise = section.sensor_noise_rms_m;
     if !(noise.is_finite() && noise >= 0.0) {
-        return Err(crate::case::invalid(
+        return Err(crate::schema::invalid(
             "analysis.sensor_noise_rms_m",
             noise,
             "must be zero or a positive number",
@@ -142,7 +142,7 @@ pub fn settings(section: &AnalysisSection, p: &Prepared) -> CliResult<AnalysisSu
         .into());
     }
     if !(section.max_revolutions.is_finite() && section.max_revolutions >= 1.0) {
-        return Err(crate::case::invalid(
+        return Err(crate::schema::invalid(
             "analysis.max_revolutions",
             section.max_revolutions,
             "must be a number of pinion revolutions ≥ 1",
@@ -206,8 +206,8 @@ fn tooth_angle(p: &Prepared, tooth: u32) -> f64 {
 impl RunAnalyzer {
     /// An analyzer for a record of `samples` samples: it analyses the last
     /// `max_revolutions` revolutions of it (all of a shorter record).
-    pub fn new(mut summary: AnalysisSummary, samples: usize) -> CliResult<RunAnalyzer> {
-        let model = |source| CliError::Model { context: "the signal analysis".into(), source };
+    pub fn new(mut summary: AnalysisSummary, samples: usize) -> CaseResult<RunAnalyzer> {
+        let model = |source| CaseError::Model { context: "the signal analysis".into(), source };
         let n = summary.samples_per_revolution;
         let fs = summary.sample_rate_hz;
         let skip = *summary.first_sample.get_or_insert_with(|| {
@@ -346,6 +346,6 @@ fn floor_notes(a: &Analysis) -> Vec<String> {
 }
 
 /// The settings of `case` for `prepared`: a shortcut used by `simulate`.
-pub fn analyzer_for(case: &Case, p: &Prepared, samples: usize) -> CliResult<RunAnalyzer> {
+pub fn analyzer_for(case: &Case, p: &Prepared, samples: usize) -> CaseResult<RunAnalyzer> {
     RunAnalyzer::new(settings(&case.analysis, p)?, samples)
 }

@@ -20,7 +20,7 @@ use geardyn::stiffness::{Iso6336, PotentialEnergyModel};
 use geardyn::{Fault, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions};
 use serde::Serialize;
 
-use crate::error::{CliError, CliResult};
+use crate::error::{CaseError, CaseResult};
 
 /// Samples per mesh period for the revolution statistics and the CSV.
 pub const SAMPLES_PER_PERIOD: usize = 256;
@@ -284,11 +284,11 @@ pub fn crack_table(
     wheel: geardyn::WheelId,
     tooth: u32,
     angle: f64,
-) -> CliResult<CrackTable> {
+) -> CaseResult<CrackTable> {
     let build = |faults: Vec<Fault>| {
         let model = StiffnessModel::PotentialEnergy { fillet_foundation };
         MeshStiffness::build(geometry, &StiffnessOptions { model, mean: None, faults })
-            .map_err(|source| CliError::Model { context: "the crack table".into(), source })
+            .map_err(|source| CaseError::Model { context: "the crack table".into(), source })
     };
     let healthy = build(vec![])?;
     let beam = geardyn::stiffness::cantilever::ToothBeam::new(geometry, wheel);

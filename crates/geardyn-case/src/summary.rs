@@ -2,10 +2,13 @@
 //! force statistics, dynamic factor, and the run settings. Statistics are accumulated while the
 //! samples stream past (no sample is kept).
 
+use geardyn::signal::Indicators;
 use geardyn::solver::SolverStats;
 use serde::Serialize;
 
-use crate::report::GeometryReport;
+use crate::analysis::AnalysisSummary;
+use crate::geometry::GeometryReport;
+use crate::stiffness_report::StiffnessReport;
 
 /// Running mean, RMS, min and max of a signal.
 #[derive(Debug, Clone, Copy)]
@@ -132,8 +135,8 @@ pub struct RunReport {
 pub struct Summary {
     /// The object of `geometry --json`.
     pub geometry: GeometryReport,
-    /// Stiffness statistics.
-    pub stiffness: serde_json::Value,
+    /// Stiffness statistics (as `geardyn stiffness --json`).
+    pub stiffness: StiffnessReport,
     /// Solver statistics.
     pub solver: SolverReport,
     /// DTE statistics, m.
@@ -142,12 +145,75 @@ pub struct Summary {
     pub mesh_force_n: ForceStats,
     /// max(F)/F_static.
     pub dynamic_factor: f64,
-    /// Signal indicators (issue 6).
+    /// Signal indicators of the analysed signal (issue 6).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub indicators: Option<serde_json::Value>,
+    pub indicators: Option<Indicators>,
     /// How the indicators were computed, numerical diagnostics, and why any is missing.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub analysis: Option<crate::run_analysis::AnalysisSummary>,
+    pub analysis: Option<AnalysisSummary>,
     /// Run settings.
     pub run: RunReport,
+}
+
+/// The summary scalars of a sweep's `results.csv`, in column order: (column name = the path of
+/// the value in `summary.json`, value; `None` where the summary has none, an empty cell).
+pub const SUMMARY_COLUMNS: &[&str] = &[
+    "dte_m.mean",
+    "dte_m.rms",
+    "dte_m.peak_to_peak",
+    "mesh_force_n.mean",
+    "mesh_force_n.max",
+    "mesh_force_n.min",
+    "dynamic_factor",
+    "stiffness.mean_n_per_m",
+    "stiffness.max_reduction_percent",
+    "indicators.rms",
+    "indicators.peak",
+    "indicators.crest_factor",
+    "indicators.kurtosis",
+    "indicators.fm0",
+    "indicators.fm4",
+    "indicators.m6a",
+    "indicators.m8a",
+    "indicators.na4",
+    "indicators.energy_ratio",
+    "solver.steps",
+    "solver.rejected_steps",
+    "solver.rhs_calls",
+    "solver.events",
+    "run.natural_frequency_hz",
+];
+
+impl Summary {
+    /// The values of [`SUMMARY_COLUMNS`], in that order, read from the typed summary.
+    pub fn scalars(&self) -> Vec<(&'static str, Option<f64>)> {
+        let i = self.indicators.as_ref();
+        let values = [
+            Some(self.dte_m.mean),
+            Some(self.dte_m.rms),
+            Some(self.dte_m.peak_to_peak),
+            Some(self.mesh_force_n.mean),
+            Some(self.mesh_force_n.max),
+            Some(self.mesh_force_n.min),
+            Some(self.dynamic_factor),
+            Some(self.stiffness.mean_n_per_m),
+            Some(self.stiffness.max_reduction_percent),
+            i.map(|i| i.rms),
+            i.map(|i| i.peak),
+            i.and_then(|i| i.crest_factor),
+            i.and_then(|i| i.kurtosis),
+            i.and_then(|i| i.fm0),
+            i.and_then(|i| i.fm4),
+            i.and_then(|i| i.m6a),
+            i.and_then(|i| i.m8a),
+            i.and_then(|i| i.na4),
+            i.and_then(|i| i.energy_ratio),
+            Some(self.solver.stats.steps as f64),
+            Some(self.solver.stats.rejected_steps as f64),
+            Some(self.solver.stats.rhs_calls as f64),
+            Some(self.solver.stats.events as f64),
+            Some(self.run.natural_frequency_hz),
+        ];
+        SUMMARY_COLUMNS.iter().copied().zip(values).collect()
+    }
 }

@@ -19,13 +19,17 @@ use geardyn::stiffness::crack::{max_crack_depth, DEFAULT_CRACK_ANGLE_DEG};
 use geardyn::stiffness::{cantilever::ToothBeam, IsoShape, StiffnessTable, TableAbscissa};
 use geardyn::{Fault, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, WheelId};
 
-use crate::case::{invalid, Case, FaultKindName, StiffnessModelName, WheelName};
-use crate::error::{CliError, CliResult, InvalidKey};
-use crate::input::LoadedCase;
+use crate::error::{CaseError, CaseResult, InvalidKey};
+use crate::load::LoadedCase;
+use crate::schema::{invalid, Case, FaultKindName, IsoShapeName, StiffnessModelName, WheelName};
 
 impl Case {
     /// The stiffness options of the case for its geometry.
-    pub fn stiffness_options(&self, loaded: &LoadedCase, geometry: &Geometry) -> CliResult<StiffnessOptions> {
+    pub fn stiffness_options(
+        &self,
+        loaded: &LoadedCase,
+        geometry: &Geometry,
+    ) -> CaseResult<StiffnessOptions> {
         let faults = self.faults(geometry)?;
         let s = &self.stiffness;
         let mean = match s.mean_n_per_m {
@@ -48,7 +52,7 @@ impl Case {
     }
 
     /// The model of `[stiffness]`.
-    fn stiffness_model(&self, loaded: &LoadedCase, geometry: &Geometry) -> CliResult<StiffnessModel> {
+    fn stiffness_model(&self, loaded: &LoadedCase, geometry: &Geometry) -> CaseResult<StiffnessModel> {
         let s = &self.stiffness;
         let name = model_name(s.model);
         let used = |key: &str, present: bool, by: &[StiffnessModelName]| -> Result<(), InvalidKey> {
@@ -91,7 +95,7 @@ impl Case {
             },
             M::Rectangular => self.rectangular(geometry)?,
             M::PotentialEnergy => StiffnessModel::PotentialEnergy { fillet_foundation: s.fillet_foundation },
-            M::Iso6336 => StiffnessModel::Iso6336 { shape: iso_shape(s.shape.as_deref())? },
+            M::Iso6336 => StiffnessModel::Iso6336 { shape: iso_shape(s.shape) },
             M::Table => {
                 let file = s.file.as_deref().ok_or_else(|| {
                     invalid(
@@ -107,7 +111,7 @@ impl Case {
     }
 
     /// `rectangular`: both stiffnesses, or the mean alone with the potential-energy ratio.
-    fn rectangular(&self, geometry: &Geometry) -> CliResult<StiffnessModel> {
+    fn rectangular(&self, geometry: &Geometry) -> CaseResult<StiffnessModel> {
         let s = &self.stiffness;
         match (s.k_single_n_per_m, s.k_double_n_per_m, s.mean_n_per_m) {
             (Some(a), Some(b), _) => Ok(StiffnessModel::Rectangular {
@@ -120,7 +124,7 @@ impl Case {
                     mean: None,
                     faults: vec![],
                 };
-                let pe = MeshStiffness::build(geometry, &options).map_err(|source| CliError::Model {
+                let pe = MeshStiffness::build(geometry, &options).map_err(|source| CaseError::Model {
                     context: "the potential-energy curve that sets the rectangular single/double ratio"
                         .into(),
                     source,
@@ -195,21 +199,15 @@ fn positive_stiffness(key: &str, v: f64) -> Result<f64, InvalidKey> {
     }
 }
 
-fn iso_shape(shape: Option<&str>) -> Result<IsoShape, InvalidKey> {
-    match shape {
-        None | Some("constant") => Ok(IsoShape::Constant),
-        Some("rectangular") => Ok(IsoShape::Rectangular),
-        Some(other) => Err(invalid(
-            "stiffness.shape",
-            format!("\"{other}\""),
-            "the iso6336 shape is \"constant\" (c_γα·b) or \"rectangular\" (c′·b single, 1.75 c′·b double)",
-            "use shape = \"constant\" or shape = \"rectangular\"",
-        )),
+fn iso_shape(shape: Option<IsoShapeName>) -> IsoShape {
+    match shape.unwrap_or_default() {
+        IsoShapeName::Constant => IsoShape::Constant,
+        IsoShapeName::Rectangular => IsoShape::Rectangular,
     }
 }
 
 /// One `[[fault]]` entry (index `i`).
-fn fault(i: usize, f: &crate::case::FaultSection, geometry: &Geometry) -> Result<Fault, InvalidKey> {
+fn fault(i: usize, f: &crate::schema::FaultSection, geometry: &Geometry) -> Result<Fault, InvalidKey> {
     let key = |k: &str| format!("fault.{i}.{k}");
     let wheel = wheel_id(f.wheel);
     let teeth = geometry.teeth(wheel);
@@ -293,13 +291,13 @@ fn fault(i: usize, f: &crate::case::FaultSection, geometry: &Geometry) -> Result
 }
 
 /// Reads a stiffness CSV (see the module text); `shown` is the path as the case gives it.
-pub fn read_table(path: &Path, shown: &str) -> CliResult<StiffnessTable> {
-    let text = std::fs::read_to_string(path).map_err(|source| CliError::Io {
+pub fn read_table(path: &Path, shown: &str) -> CaseResult<StiffnessTable> {
+    let text = std::fs::read_to_string(path).map_err(|source| CaseError::Io {
         action: "read the stiffness table",
         path: path.to_path_buf(),
         source,
     })?;
-    let bad = |line: usize, rule: String| -> CliError {
+    let bad = |line: usize, rule: String| -> CaseError {
         invalid(
             "stiffness.file",
             format!("\"{shown}\""),

@@ -1,0 +1,58 @@
+//! geardyn's case model and run pipeline (SPEC §8): the one way from a case to a finished run,
+//! shared by the `geardyn` CLI and the Python module, which are thin edges over it.
+//!
+//! - [`schema`]: the case (SPEC §7) as serde structs in engineering units; from TOML text or
+//!   any serde value ([`LoadedCase`]), with `key.path=value` overrides ([`LoadedCase::with_set`]).
+//! - Conversions, each key checked with a [`CaseError`] naming the key, the value, the rule and
+//!   the fix: [`geometry`], [`stiffness`], [`friction`], [`dynamics`], [`simulation`].
+//! - Reports (the JSON of `geometry --json`, `stiffness --json`): [`GeometryReport`],
+//!   [`StiffnessReport`].
+//! - The pipeline: [`prepare`] (case → geometry → mesh → model → run options), [`simulate`] and
+//!   [`simulate_observed`] (→ [`Run`] with its [`Summary`] and analysis), [`simulate_recorded`]
+//!   (every [`Channel`] in memory), and sweeps ([`sweep`]).
+//!
+//! Everything inside is SI; files are read (the case, a stiffness table), never written.
+//!
+//! ```
+//! use geardyn_case::{prepare, simulate_recorded, LoadedCase};
+//! # let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+//! # std::env::set_current_dir(&root).unwrap();
+//! let case = LoadedCase::from_file("examples/paper.toml", &[])?;
+//! let case = case.with_set(&["simulation.revolutions=1".into(), "operating.speed_rpm=1500".into()])?;
+//! let prepared = prepare(&case)?;
+//! let (run, channels) = simulate_recorded(&prepared)?;
+//! let dte = channels.get("dte_m").expect("every run has the DTE");
+//! println!("DTE peak-to-peak {:.3} µm, dynamic factor {:.3}", run.summary.dte_m.peak_to_peak * 1e6, run.summary.dynamic_factor);
+//! assert_eq!(dte.len() as u64, run.summary.run.samples);
+//! # Ok::<(), geardyn_case::CaseError>(())
+//! ```
+
+// Checks are written `!(x > 0.0)` on purpose: the negation also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod analysis;
+pub mod channels;
+pub mod dynamics;
+pub mod error;
+pub mod friction;
+pub mod geometry;
+pub mod load;
+pub mod pipeline;
+pub mod run;
+pub mod schema;
+pub mod simulation;
+pub mod stiffness;
+pub mod stiffness_report;
+pub mod summary;
+pub mod sweep;
+
+pub use analysis::{AnalysisSummary, RunAnalysis, RunAnalyzer};
+pub use channels::{channels, Channel};
+pub use error::{CaseError, CaseResult, InvalidKey};
+pub use geometry::{build_geometry, geometry_report, GeometryReport};
+pub use load::LoadedCase;
+pub use pipeline::{prepare, prepare_with, Prepared};
+pub use run::{simulate, simulate_observed, simulate_recorded, Recording, Run, RunError};
+pub use schema::Case;
+pub use stiffness_report::StiffnessReport;
+pub use summary::{Summary, SUMMARY_COLUMNS};

@@ -1,0 +1,274 @@
+//! Reading a case (a file, TOML text or any serde value) and applying `key.path=value`
+//! overrides (the CLI's `--set`, Python's `Case.with_set`).
+//!
+//! The file is parsed straight into [`Case`] first, so that every schema error (unknown key,
+//! wrong type, bad model name) carries the parser's line, column and caret. Overrides are then
+//! applied to the TOML tree and the result is deserialised again, so they obey exactly the
+//! same schema; their errors name the `--set` argument instead of a line.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+use toml::{Table, Value};
+
+use crate::error::{CaseError, CaseResult};
+use crate::schema::Case;
+
+/// Pairs of keys of which a case gives at most one (SPEC §7). An override of one of them
+/// replaces the other when the other came from the case itself, so
+/// `--set simulation.duration_s=0.05` works on a file that sets `revolutions`.
+pub const EXCLUSIVE_KEYS: &[(&str, &str)] = &[
+    ("simulation.duration_s", "simulation.revolutions"),
+    ("lubricant.dynamic_viscosity_mpa_s", "lubricant.kinematic_viscosity_mm2_s"),
+];
+
+/// A case and where it came from: the path names it in messages, and files the case names
+/// (`[stiffness] file`) are taken relative to the path's directory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadedCase {
+    /// The case after overrides.
+    pub case: Case,
+    /// The case file's path (for a case made from text or a value: a name for messages, whose
+    /// directory relative files are read from).
+    pub path: PathBuf,
+}
+
+impl LoadedCase {
+    /// Reads a case file, applies the overrides in order (each `key.path=value`, as `--set`)
+    /// and checks the result against the schema.
+    pub fn from_file(path: impl AsRef<Path>, overrides: &[String]) -> CaseResult<LoadedCase> {
+        load_case(path.as_ref(), overrides)
+    }
+
+    /// A case from TOML text; `path` names it in messages and anchors relative files.
+    pub fn from_toml(text: &str, path: impl Into<PathBuf>, overrides: &[String]) -> CaseResult<LoadedCase> {
+        let path = path.into();
+        let case = parse_case(text, &path, overrides)?;
+        Ok(LoadedCase { case, path })
+    }
+
+    /// A case from any serde value with the keys of SPEC §7 (e.g. a Python dict through JSON).
+    pub fn from_value(value: serde_json::Value, path: impl Into<PathBuf>) -> CaseResult<LoadedCase> {
+        let path = path.into();
+        let parse = |message: String| CaseError::Parse { path: path.clone(), message: with_hint(&message) };
+        let table: Table = Table::try_from(value).map_err(|e| parse(e.to_string()))?;
+        let case = Case::deserialize(Value::Table(table)).map_err(|e| parse(e.to_string()))?;
+        Ok(LoadedCase { case, path })
+    }
+
+    /// A new case with `key.path=value` overrides applied, exactly as `--set` applies them.
+    pub fn with_set(&self, overrides: &[String]) -> CaseResult<LoadedCase> {
+        let case = apply_overrides(self.to_table(), &self.path, overrides)?;
+        Ok(LoadedCase { case, path: self.path.clone() })
+    }
+
+    /// A new case with typed overrides (key path, value), as `--set` with that value.
+    pub fn with_values(&self, values: &[(String, serde_json::Value)]) -> CaseResult<LoadedCase> {
+        let mut table = self.to_table();
+        let mut given = Vec::new();
+        for (key, value) in values {
+            let arg = format!("{key}={value}");
+            let value =
+                to_toml_value(value).map_err(|message| CaseError::Override { arg: arg.clone(), message })?;
+            set_key(&mut table, &arg, key, value, &mut given)?;
+        }
+        let case = deserialize_overridden(
+            table,
+            &values.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>(),
+        )?;
+        Ok(LoadedCase { case, path: self.path.clone() })
+    }
+
+    /// The case as a TOML table (every key, defaults included).
+    pub fn to_table(&self) -> Table {
+        case_table(&self.case)
+    }
+
+    /// The case as TOML text (every key, defaults included); it reads back to the same case.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(&self.case).expect("a case of finite numbers and strings is TOML")
+    }
+
+    /// The case as a JSON value (every key, defaults included).
+    pub fn to_value(&self) -> serde_json::Value {
+        serde_json::to_value(&self.case).expect("a case serialises")
+    }
+
+    /// A path named in the case file, taken relative to the case file's directory.
+    pub fn resolve(&self, relative: &str) -> PathBuf {
+        self.path.parent().unwrap_or(Path::new(".")).join(relative)
+    }
+}
+
+/// A case as a TOML table.
+fn case_table(case: &Case) -> Table {
+    match Value::try_from(case) {
+        Ok(Value::Table(t)) => t,
+        _ => unreachable!("a case serialises to a TOML table"),
+    }
+}
+
+/// A JSON value as a TOML value (null has no TOML form).
+fn to_toml_value(v: &serde_json::Value) -> Result<Value, String> {
+    if v.is_null() {
+        return Err("None/null is not a value; remove the key from the overrides instead".into());
+    }
+    Value::try_from(v).map_err(|e| e.to_string())
+}
+
+/// Reads `path`, applies the overrides in order and checks the result against the schema.
+pub fn load_case(path: &Path, overrides: &[String]) -> CaseResult<LoadedCase> {
+    let text = std::fs::read_to_string(path).map_err(|source| CaseError::Io {
+        action: "read case file",
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let case = parse_case(&text, path, overrides)?;
+    Ok(LoadedCase { case, path: path.to_path_buf() })
+}
+
+/// Parses case text (see [`load_case`]); `path` only names the source in errors.
+pub fn parse_case(text: &str, path: &Path, overrides: &[String]) -> CaseResult<Case> {
+    let parse_error = |e: toml::de::Error| CaseError::Parse {
+        path: path.to_path_buf(),
+        message: with_hint(&e.to_string()),
+    };
+    let case: Case = toml::from_str(text).map_err(parse_error)?;
+    if overrides.is_empty() {
+        return Ok(case);
+    }
+    let table: Table = toml::from_str(text).map_err(parse_error)?;
+    apply_overrides(table, path, overrides)
+}
+
+/// Applies `key.path=value` overrides to a case's TOML tree, checking the schema after each.
+fn apply_overrides(mut table: Table, _path: &Path, overrides: &[String]) -> CaseResult<Case> {
+    let mut given = Vec::new();
+    for arg in overrides {
+        apply_override_tracked(&mut table, arg, &mut given)?;
+        Case::deserialize(Value::Table(table.clone())).map_err(|e| CaseError::Override {
+            arg: arg.clone(),
+            message: with_hint(&e.to_string().replace('\n', " ")),
+        })?;
+    }
+    deserialize_overridden(table, overrides)
+}
+
+fn deserialize_overridden(table: Table, overrides: &[String]) -> CaseResult<Case> {
+    Case::deserialize(Value::Table(table))
+        .map_err(|e| CaseError::Override { arg: overrides.join(" "), message: with_hint(&e.to_string()) })
+}
+
+/// The parser's message and what to do about it.
+fn with_hint(message: &str) -> String {
+    let message = message.trim_end();
+    let hint = if message.contains("unknown field") {
+        "check the spelling of the key (every key is shown in `geardyn examples paper.toml`)"
+    } else if message.contains("unknown variant") {
+        "use one of the names listed"
+    } else {
+        "fix the value at that place"
+    };
+    format!("{message}\n{hint}")
+}
+
+/// Applies one `key.path=value` to the TOML tree. The value is read as a TOML value
+/// (`3`, `0.5`, `true`, `"text"`, `[1, 2]`); anything that is not one is taken as a bare
+/// string, so `--set stiffness.model=rectangular` needs no quotes. In an array of tables
+/// (`[[fault]]`) a numeric segment picks the element: `--set fault.0.fraction=0.2`.
+pub fn apply_override(table: &mut Table, arg: &str) -> CaseResult<()> {
+    apply_override_tracked(table, arg, &mut Vec::new())
+}
+
+/// [`apply_override`], with the key paths overridden so far in `given` (for [`EXCLUSIVE_KEYS`]).
+fn apply_override_tracked(table: &mut Table, arg: &str, given: &mut Vec<String>) -> CaseResult<()> {
+    let fail = |message: String| CaseError::Override { arg: arg.to_string(), message };
+    let (path, raw) =
+        arg.split_once('=').ok_or_else(|| fail("expected KEY=VALUE, e.g. --set pinion.teeth=19".into()))?;
+    set_key(table, arg, path.trim(), parse_value(raw.trim()), given)
+}
+
+/// Sets the key `path` (dotted, numeric segments index arrays of tables) to `value`; a key of
+/// an [`EXCLUSIVE_KEYS`] pair removes its partner unless the partner was overridden too.
+fn set_key(
+    table: &mut Table,
+    arg: &str,
+    path: &str,
+    value: Value,
+    given: &mut Vec<String>,
+) -> CaseResult<()> {
+    let fail = |message: String| CaseError::Override { arg: arg.to_string(), message };
+    let keys: Vec<&str> = path.split('.').collect();
+    if keys.iter().any(|k| k.is_empty()) {
+        return Err(fail(format!("`{path}` is not a key path; write section.key, e.g. pinion.teeth")));
+    }
+    for (a, b) in EXCLUSIVE_KEYS {
+        let partner = if path == *a {
+            Some(b)
+        } else if path == *b {
+            Some(a)
+        } else {
+            None
+        };
+        if let Some(partner) = partner.filter(|p| !given.iter().any(|g| g == *p)) {
+            let (section, key) = partner.split_once('.').expect("exclusive keys are section.key");
+            if let Some(Value::Table(t)) = table.get_mut(section) {
+                t.remove(key);
+            }
+        }
+    }
+    given.push(path.to_string());
+    let mut node = table;
+    let mut i = 0;
+    while i + 1 < keys.len() {
+        let here = keys[..=i].join(".");
+        if !node.contains_key(keys[i]) && keys.get(i + 1).is_some_and(|k| k.parse::<usize>().is_ok()) {
+            return Err(fail(format!(
+                "the case has no `{here}` entries to index; add a [[{here}]] table to the case file first"
+            )));
+        }
+        let entry = node.entry(keys[i].to_string()).or_insert_with(|| Value::Table(Table::new()));
+        let kind = entry.type_str();
+        let index_follows = i + 2 < keys.len();
+        node = match entry {
+            Value::Table(t) => {
+                i += 1;
+                t
+            }
+            Value::Array(items) if index_follows => {
+                i += 2;
+                descend_array(items, &here, keys[i - 1]).map_err(fail)?
+            }
+            Value::Array(_) => {
+                return Err(fail(format!(
+                    "`{here}` is a list of tables; name an entry and a key, e.g. {here}.0.KEY"
+                )))
+            }
+            _ => return Err(fail(format!("`{here}` is a {kind} value, not a section"))),
+        };
+    }
+    node.insert(keys[keys.len() - 1].to_string(), value);
+    Ok(())
+}
+
+/// The element of an array of tables picked by the next key segment (an index).
+fn descend_array<'a>(items: &'a mut [Value], here: &str, index: &str) -> Result<&'a mut Table, String> {
+    let n = items.len();
+    let i: usize = index
+        .parse()
+        .map_err(|_| format!("`{here}` is a list of {n} tables; pick one by index, e.g. {here}.0.KEY"))?;
+    match items.get_mut(i) {
+        Some(Value::Table(t)) => Ok(t),
+        Some(_) => Err(format!("`{here}.{i}` is not a table")),
+        None => Err(format!("`{here}` has {n} entries (indices 0–{}); there is no {i}", n.saturating_sub(1))),
+    }
+}
+
+/// A TOML value if the text is one, else the text as a string.
+fn parse_value(raw: &str) -> Value {
+    format!("v = {raw}")
+        .parse::<Table>()
+        .ok()
+        .and_then(|mut t| t.remove("v"))
+        .unwrap_or_else(|| Value::String(raw.to_string()))
+}

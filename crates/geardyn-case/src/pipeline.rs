@@ -1,0 +1,75 @@
+//! Case → model: the geometry, the mesh stiffness, the dynamic model and the run options of a
+//! case, built once ([`prepare`]) and then run ([`crate::run`]) as often as wanted.
+
+use geardyn::dynamics::{DynamicsOptions, RunOptions, TorsionalModel};
+use geardyn::geometry::mesh_frequency;
+use geardyn::{Geometry, MeshStiffness, StiffnessOptions, WheelId};
+
+use crate::channels::{channels, Channel};
+use crate::dynamics::dynamics_options;
+use crate::error::{CaseError, CaseResult};
+use crate::geometry::build_geometry;
+use crate::load::LoadedCase;
+use crate::schema::Case;
+use crate::simulation::{run_options, RunContext};
+
+/// Everything a run needs, built from a case.
+#[derive(Debug, Clone)]
+pub struct Prepared {
+    /// The case it was built from (its `[analysis]` and `[simulation]` settings are read by the
+    /// run).
+    pub case: Case,
+    /// The geometry.
+    pub geometry: Geometry,
+    /// The model.
+    pub model: TorsionalModel,
+    /// Duration, sampling, solver.
+    pub run: RunOptions,
+    /// Pinion teeth with a fault (for plot markers and the TSA's faulty tooth).
+    pub faulty_pinion_teeth: Vec<u32>,
+    /// The stiffness options the mesh was built from (faults, scaling).
+    pub stiffness: StiffnessOptions,
+}
+
+/// Builds geometry, stiffness, model and run options of a case.
+pub fn prepare(loaded: &LoadedCase) -> CaseResult<Prepared> {
+    let geometry = build_geometry(loaded)?;
+    prepare_with(loaded, geometry)
+}
+
+/// [`prepare`] for a geometry already built from the case.
+pub fn prepare_with(loaded: &LoadedCase, geometry: Geometry) -> CaseResult<Prepared> {
+    let case = &loaded.case;
+    let stiffness = case.stiffness_options(loaded, &geometry)?;
+    let faulty_pinion_teeth = stiffness
+        .faults
+        .iter()
+        .filter_map(|f| match f.location() {
+            (WheelId::Pinion, tooth) => Some(tooth),
+            _ => None,
+        })
+        .collect();
+    let mesh = MeshStiffness::build(&geometry, &stiffness).map_err(CaseError::model("the mesh stiffness"))?;
+    let options: DynamicsOptions = dynamics_options(case, &geometry)?;
+    let model =
+        TorsionalModel::new(&geometry, mesh, &options).map_err(CaseError::model("the dynamic model"))?;
+    let ctx = RunContext {
+        pinion_speed: options.speed,
+        mesh_frequency: mesh_frequency(geometry.pair.pinion.teeth, options.speed),
+        natural_frequency: model.natural_frequency() / std::f64::consts::TAU,
+    };
+    let run = run_options(&case.simulation, &ctx)?;
+    Ok(Prepared { case: case.clone(), geometry, model, run, faulty_pinion_teeth, stiffness })
+}
+
+impl Prepared {
+    /// The channels (time-series columns) of the run, in order.
+    pub fn channels(&self) -> Vec<Channel> {
+        channels(self.model.mesh.kinematics.slots)
+    }
+
+    /// The number of output samples the run writes.
+    pub fn sample_count(&self) -> CaseResult<u64> {
+        Ok(self.run.grid().map_err(CaseError::model("the output grid"))?.count)
+    }
+}
