@@ -49,6 +49,10 @@ pub enum CliError {
         source: geardyn::Error,
     },
 
+    /// Some cases of a sweep failed (their rows are written); exit code 1.
+    #[error("{0}")]
+    CasesFailed(String),
+
     /// Anything else that stops a command (a named example that does not exist, …).
     #[error("{0}")]
     Usage(String),
@@ -72,10 +76,11 @@ impl From<geardyn_case::CaseError> for CliError {
 }
 
 impl CliError {
-    /// Process exit code: 2 for bad input (case, key, override, usage), 1 for I/O failures.
+    /// Process exit code: 2 for bad input (case, key, override, usage), 1 for I/O failures and
+    /// for sweeps with failed cases.
     pub fn exit_code(&self) -> i32 {
         match self {
-            CliError::Io { .. } => 1,
+            CliError::Io { .. } | CliError::CasesFailed(_) => 1,
             _ => 2,
         }
     }

@@ -13,11 +13,21 @@ use std::time::{Duration, Instant};
 const SHORT: [&str; 4] = ["--set", "simulation.revolutions=1", "--set", "simulation.settle_revolutions=0.5"];
 
 fn sweep(out: &Path, extra: &[&str]) -> String {
+    let (code, stdout, stderr) = sweep_status(out, extra);
+    assert_eq!(code, Some(0), "the sweep must succeed: {stderr}");
+    stdout
+}
+
+/// Exit code, stdout and stderr of a sweep of the crack example (never a panic).
+fn sweep_status(out: &Path, extra: &[&str]) -> (Option<i32>, String, String) {
     let out = out.to_str().unwrap();
     let mut args = vec!["sweep", "examples/paper-crack-35.toml", "--out", out];
     args.extend_from_slice(&SHORT);
     args.extend_from_slice(extra);
-    ok(&args)
+    let o = geardyn(&args);
+    let stderr = String::from_utf8_lossy(&o.stderr).to_string();
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    (o.status.code(), String::from_utf8_lossy(&o.stdout).to_string(), stderr)
 }
 
 fn rows(path: &Path) -> Vec<Vec<String>> {
@@ -31,9 +41,12 @@ fn rows(path: &Path) -> Vec<Vec<String>> {
 #[test]
 fn the_product_runs_and_records_failures_without_stopping() {
     let dir = tempfile::tempdir().unwrap();
-    let text =
-        sweep(dir.path(), &["--vary", "operating.speed_rpm=600,1200", "--vary", "fault.0.fraction=0.2,1.5"]);
+    let vary = ["--vary", "operating.speed_rpm=600,1200", "--vary", "fault.0.fraction=0.2,1.5"];
+    let (code, text, stderr) = sweep_status(dir.path(), &vary);
     assert!(text.contains("4 cases run now (2 ok, 2 failed)"), "{text}");
+    // Any failed case makes the exit code non-zero (issue 10), with the count and where to look.
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(stderr.contains("2 of the 4 cases") && stderr.contains("`error` column"), "{stderr}");
     let r = rows(&dir.path().join("results.csv"));
     assert_eq!(&r[0][..4], ["case_id", "status", "operating.speed_rpm", "fault.0.fraction"]);
     assert!(r[0].contains(&"dynamic_factor".to_string()) && r[0].contains(&"solver.rhs_calls".to_string()));
@@ -46,9 +59,9 @@ fn the_product_runs_and_records_failures_without_stopping() {
     let col = r[0].iter().position(|c| c == "dynamic_factor").unwrap();
     assert!(r[1][col].parse::<f64>().unwrap() > 1.0);
     // A re-run finds everything done and rewrites the same rows.
-    let again =
-        sweep(dir.path(), &["--vary", "operating.speed_rpm=600,1200", "--vary", "fault.0.fraction=0.2,1.5"]);
+    let (code, again, _) = sweep_status(dir.path(), &vary);
     assert!(again.contains("0 cases run now") && again.contains("4 already done"), "{again}");
+    assert_eq!(code, Some(1), "the failed rows are still there, so the resumed sweep fails too");
     assert_eq!(rows(&dir.path().join("results.csv")), r);
     // A different sweep into the same directory is refused.
     let out = dir.path().to_str().unwrap();
@@ -152,4 +165,33 @@ fn the_speed_sweep_example_plots_its_curve() {
     assert!(svg.contains("f_m = f_n"), "the main resonance is marked");
     let e = fails(&["sweep", "examples/paper.toml", "--out", out, "--vary", "stiffness.model=rectangular"]);
     assert!(e.contains("holds a different sweep"), "{e}");
+}
+
+/// Issue 10: an error every case shares (a key that does not exist, a fault index the case does
+/// not have, a base case that cannot mesh) stops the sweep before anything runs or is written,
+/// with the one message; the folder stays free for a correct sweep.
+#[test]
+fn an_error_every_case_shares_stops_the_sweep_before_it_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s");
+    let (code, _, e) = sweep_status(&out, &["--vary", "operating.sped_rpm=600,1200"]);
+    assert_eq!(code, Some(2), "{e}");
+    assert!(
+        e.contains("every case of the sweep fails the same way") && e.contains("unknown field `sped_rpm`"),
+        "{e}"
+    );
+    assert!(!out.exists(), "nothing was written");
+    let (code, _, e) =
+        sweep_status(&out, &["--vary", "operating.speed_rpm=600,1200", "--set", "pair.module_mm=-4"]);
+    assert_eq!(code, Some(2), "{e}");
+    assert!(e.contains("`pair.module_mm = -4`"), "{e}");
+    assert!(!out.exists());
+    // A correct sweep into the same folder then runs.
+    let text = sweep(&out, &["--vary", "operating.speed_rpm=600,1200"]);
+    assert!(text.contains("2 cases run now (2 ok, 0 failed)"), "{text}");
+    // A failure that depends on the varied value is not shared: the sweep runs and records it.
+    let other = dir.path().join("t");
+    let (code, text, _) = sweep_status(&other, &["--vary", "fault.0.fraction=0.2,1.5,0.3"]);
+    assert_eq!(code, Some(1));
+    assert!(text.contains("3 cases run now (2 ok, 1 failed)"), "{text}");
 }

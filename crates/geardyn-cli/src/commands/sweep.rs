@@ -7,7 +7,7 @@ use std::path::Path;
 use geardyn_case::schema::Case;
 use geardyn_case::{prepare, simulate, LoadedCase, SUMMARY_COLUMNS};
 
-use crate::error::CliResult;
+use crate::error::{CliError, CliResult};
 use crate::output::print_stdout;
 use crate::sweep::{self, SweepOptions};
 
@@ -21,7 +21,10 @@ fn run_case(case: &Case, path: &Path) -> Result<Vec<(String, f64)>, String> {
 
 /// Runs the command and prints what it did; with `plot`, plots the results.
 pub fn run(options: &SweepOptions, plot: Option<&Path>) -> CliResult<()> {
-    let outcome = sweep::run(options, SUMMARY_COLUMNS, &run_case)?;
+    let preflight = |case: &Case, path: &Path| {
+        prepare(&LoadedCase { case: case.clone(), path: path.to_path_buf() }).map(|_| ())
+    };
+    let outcome = sweep::run(options, SUMMARY_COLUMNS, &run_case, &preflight)?;
     if let Some(file) = plot {
         let base = geardyn_case::load::load_case(&options.case, &options.overrides)?;
         let z1 = base.case.gear_pair()?.pinion.teeth;
@@ -42,5 +45,14 @@ pub fn run(options: &SweepOptions, plot: Option<&Path>) -> CliResult<()> {
         outcome.rows,
         outcome.results.display()
     ));
+    if outcome.failed_rows > 0 {
+        return Err(CliError::CasesFailed(format!(
+            "{} of the {} cases in {} failed: their rows have status `failed` and the reason in the \
+             `error` column (the other rows are complete; a re-run resumes and keeps them)",
+            outcome.failed_rows,
+            outcome.rows,
+            outcome.results.display()
+        )));
+    }
     Ok(())
 }

@@ -10,15 +10,21 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
+use geardyn_case::CaseError;
+
 use crate::error::{CliError, CliResult};
 use crate::output::io_error;
 use geardyn_case::load::parse_case;
 use geardyn_case::schema::Case;
-use geardyn_case::sweep::{expand, parse_vary, PlannedCase, Shard};
+use geardyn_case::sweep::{expand, parse_vary, PlannedCase, Shard, Vary};
 use store::{CaseResult, Manifest, SweepDir};
 
 /// What a sweep runs per case: the summary scalars `(column, value)` or the reason it failed.
 pub type Runner<'a> = dyn Fn(&Case, &Path) -> Result<Vec<(String, f64)>, String> + Sync + 'a;
+
+/// A cheap check of one case (build it, do not run it): the sweep stops before running anything
+/// when the first and the last case fail it for the same reason.
+pub type Preflight<'a> = dyn Fn(&Case, &Path) -> Result<(), CaseError> + Sync + 'a;
 
 /// The options of `geardyn sweep`.
 #[derive(Debug, Clone)]
@@ -48,13 +54,20 @@ pub struct SweepOutcome {
     pub skipped: usize,
     /// Rows in the results file.
     pub rows: usize,
+    /// Rows of the results file whose case failed (this run or an earlier one).
+    pub failed_rows: usize,
     /// The results file.
     pub results: PathBuf,
 }
 
 /// Runs (or resumes) a sweep. `columns` are the summary scalars of the results file, in order;
 /// the runner returns values for (some of) them.
-pub fn run(options: &SweepOptions, columns: &[&str], runner: &Runner) -> CliResult<SweepOutcome> {
+pub fn run(
+    options: &SweepOptions,
+    columns: &[&str],
+    runner: &Runner,
+    preflight: &Preflight,
+) -> CliResult<SweepOutcome> {
     let text =
         std::fs::read_to_string(&options.case).map_err(|e| io_error("read case file", &options.case, e))?;
     parse_case(&text, &options.case, &options.overrides)?; // the base case must be well-formed
@@ -69,6 +82,7 @@ pub fn run(options: &SweepOptions, columns: &[&str], runner: &Runner) -> CliResu
     }
     let shard = options.shard.as_deref().map(Shard::parse).transpose()?.unwrap_or(Shard::ALL);
     let planned = expand(&varies);
+    stop_if_every_case_fails(&text, options, &planned, &varies, preflight)?;
     let manifest = Manifest {
         case_file: options.case.display().to_string(),
         case_text: text.clone(),
@@ -106,9 +120,49 @@ pub fn run(options: &SweepOptions, columns: &[&str], runner: &Runner) -> CliResu
         })
     })?;
     progress.finish_and_clear();
-    let (results, rows) = store.assemble(&planned, shard, &varies, columns)?;
+    let (results, rows, failed_rows) = store.assemble(&planned, shard, &varies, columns)?;
     let failed = failed.into_inner();
-    Ok(SweepOutcome { ok: todo.len() - failed, failed, skipped, rows, results })
+    Ok(SweepOutcome { ok: todo.len() - failed, failed, skipped, rows, failed_rows, results })
+}
+
+/// Builds the first and the last case (without running them); when both fail for the same
+/// reason — the same key, not one the sweep varies, or the same message — every case shares the
+/// error, and the sweep stops with it before it runs or writes anything.
+fn stop_if_every_case_fails(
+    text: &str,
+    options: &SweepOptions,
+    planned: &[PlannedCase],
+    varies: &[Vary],
+    preflight: &Preflight,
+) -> CliResult<()> {
+    let (Some(first), Some(last)) = (planned.first(), planned.last()) else { return Ok(()) };
+    let attempt = |c: &PlannedCase| -> Result<(), CaseError> {
+        let mut sets = options.overrides.clone();
+        sets.extend(c.values.iter().map(|(k, v)| format!("{k}={v}")));
+        let case = parse_case(text, &options.case, &sets)?;
+        preflight(&case, &options.case)
+    };
+    let (Err(a), Err(b)) = (attempt(first), attempt(last)) else { return Ok(()) };
+    if !same_cause(&a, &b, varies) {
+        return Ok(());
+    }
+    let what = if planned.len() == 1 {
+        "the sweep's one case fails"
+    } else {
+        "every case of the sweep fails the same way (the first and the last were checked)"
+    };
+    Err(CliError::Usage(format!("{what}, so none was run and nothing was written: {}", CliError::from(a))))
+}
+
+/// Whether two cases' errors have one cause shared by the whole sweep.
+fn same_cause(a: &CaseError, b: &CaseError, varies: &[Vary]) -> bool {
+    match (a, b) {
+        (CaseError::Invalid(x), CaseError::Invalid(y)) => {
+            x.key == y.key && !varies.iter().any(|v| v.key == x.key)
+        }
+        (CaseError::Override { message: x, .. }, CaseError::Override { message: y, .. }) => x == y,
+        _ => a.to_string() == b.to_string(),
+    }
 }
 
 /// Runs one case; any error (bad combination, solver failure, even a panic) becomes a
@@ -147,6 +201,12 @@ mod tests {
         Ok(vec![("contact_ratio".into(), g.contact_ratio)])
     }
 
+    /// Every case is built (its gear pair checked) in the preflight.
+    fn build(case: &Case, _: &Path) -> Result<(), CaseError> {
+        case.gear_pair()?;
+        Ok(())
+    }
+
     fn options(out: &Path, shard: Option<&str>) -> SweepOptions {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/paper.toml");
         SweepOptions {
@@ -167,7 +227,7 @@ mod tests {
             calls.lock().unwrap().push(c.pinion.teeth);
             contact_ratio(c, p)
         };
-        let first = run(&options(dir.path(), None), &["contact_ratio"], &counting).unwrap();
+        let first = run(&options(dir.path(), None), &["contact_ratio"], &counting, &build).unwrap();
         assert_eq!(first.ok + first.failed, 20);
         assert!(first.failed > 0, "small addenda and 8 teeth cannot mesh: recorded, not fatal");
         assert_eq!(first.rows, 20);
@@ -176,7 +236,7 @@ mod tests {
             std::fs::remove_file(dir.path().join(format!("cases/{id}.json"))).unwrap();
         }
         calls.lock().unwrap().clear();
-        let second = run(&options(dir.path(), None), &["contact_ratio"], &counting).unwrap();
+        let second = run(&options(dir.path(), None), &["contact_ratio"], &counting, &build).unwrap();
         assert_eq!((second.skipped, calls.lock().unwrap().len()), (17, 3));
         let text = std::fs::read_to_string(&second.results).unwrap();
         let ids: Vec<&str> = text.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
@@ -188,15 +248,19 @@ mod tests {
     #[test]
     fn shards_split_the_sweep_and_concatenate_to_the_whole() {
         let whole = tempfile::tempdir().unwrap();
-        let all = run(&options(whole.path(), None), &["contact_ratio"], &contact_ratio).unwrap();
+        let all = run(&options(whole.path(), None), &["contact_ratio"], &contact_ratio, &build).unwrap();
         let whole_rows: Vec<String> =
             std::fs::read_to_string(&all.results).unwrap().lines().map(String::from).collect();
         let parts = tempfile::tempdir().unwrap();
         let mut merged = Vec::new();
         for i in 0..3 {
-            let out =
-                run(&options(parts.path(), Some(&format!("{i}/3"))), &["contact_ratio"], &contact_ratio)
-                    .unwrap();
+            let out = run(
+                &options(parts.path(), Some(&format!("{i}/3"))),
+                &["contact_ratio"],
+                &contact_ratio,
+                &build,
+            )
+            .unwrap();
             let text = std::fs::read_to_string(&out.results).unwrap();
             assert_eq!(text.lines().next().unwrap(), whole_rows[0], "every shard has the same header");
             merged.extend(text.lines().skip(1).map(String::from));

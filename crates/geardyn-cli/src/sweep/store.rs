@@ -122,14 +122,14 @@ impl SweepDir {
     /// Writes the results CSV of the shard's finished cases, in case order. Columns:
     /// `case_id, status, <varied keys…>, <columns…>, error`: the same header for every shard,
     /// so shard files concatenate (without their first lines) into the whole. Returns
-    /// (path, rows).
+    /// (path, rows, rows whose case failed).
     pub fn assemble(
         &self,
         planned: &[PlannedCase],
         shard: Shard,
         varies: &[Vary],
         columns: &[&str],
-    ) -> CliResult<(PathBuf, usize)> {
+    ) -> CliResult<(PathBuf, usize, usize)> {
         let mut results = Vec::new();
         for case in planned.iter().filter(|c| shard.contains(c.index)) {
             if let Some(r) = self.load(&case.id)? {
@@ -155,7 +155,8 @@ impl SweepDir {
         let bytes = w.into_inner().expect("in-memory CSV");
         let path = self.results_path(shard);
         write_atomic(&path, &bytes)?;
-        Ok((path, results.len()))
+        let failed = results.iter().filter(|r| r.status != "ok").count();
+        Ok((path, results.len(), failed))
     }
 }
 
