@@ -194,8 +194,8 @@ mod tests {
         store.record(&result(&planned[2], true)).unwrap();
         store.record(&result(&planned[0], false)).unwrap();
         assert!(store.is_done("c000002") && !store.is_done("c000001"));
-        let (path, rows) = store.assemble(&planned, Shard::ALL, &m.varies, &["dte_rms_m"]).unwrap();
-        assert_eq!(rows, 2);
+        let (path, rows, failed) = store.assemble(&planned, Shard::ALL, &m.varies, &["dte_rms_m"]).unwrap();
+        assert_eq!((rows, failed), (2, 1));
         let text = std::fs::read_to_string(path).unwrap();
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines[0], "case_id,status,a.b,dte_rms_m,error");
