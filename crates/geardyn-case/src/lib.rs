@@ -35,6 +35,7 @@ pub mod channels;
 pub mod dynamics;
 pub mod error;
 pub mod friction;
+pub mod friction_report;
 pub mod geometry;
 pub mod load;
 pub mod pipeline;

@@ -21,6 +21,8 @@ use geardyn::{Fault, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions};
 use serde::Serialize;
 
 use crate::error::{CaseError, CaseResult};
+use crate::geometry::build_geometry;
+use crate::load::LoadedCase;
 
 /// Samples per mesh period for the revolution statistics and the CSV.
 pub const SAMPLES_PER_PERIOD: usize = 256;
@@ -321,4 +323,95 @@ pub fn crack_table(
         max_depth_mm: max_depth * 1e3,
         rows,
     })
+}
+
+/// The mesh stiffness of a case: what `geardyn stiffness` reports and draws.
+#[derive(Debug, Clone)]
+pub struct StiffnessAnalysis {
+    /// The geometry.
+    pub geometry: Geometry,
+    /// The stiffness options the mesh was built from.
+    pub options: StiffnessOptions,
+    /// The mesh stiffness.
+    pub mesh: MeshStiffness,
+    /// The report (`geardyn stiffness --json`).
+    pub report: StiffnessReport,
+    /// Span of the report's revolution statistics, pinion revolutions.
+    pub revolutions: f64,
+}
+
+/// Most pinion revolutions a stiffness report spans (a guard against a unit slip).
+pub const MAX_REPORT_REVOLUTIONS: f64 = 1000.0;
+
+/// The stiffness report of a case over `revolutions` pinion revolutions (default: one, or one
+/// gear revolution with a gear fault), with the crack table when asked.
+pub fn stiffness_analysis(
+    loaded: &LoadedCase,
+    revolutions: Option<f64>,
+    with_crack_table: bool,
+) -> CaseResult<StiffnessAnalysis> {
+    let geometry = build_geometry(loaded)?;
+    let options = loaded.case.stiffness_options(loaded, &geometry)?;
+    let mesh = MeshStiffness::build(&geometry, &options)
+        .map_err(CaseError::model(format!("the mesh stiffness of `{}`", loaded.path.display())))?;
+    let revolutions = match revolutions {
+        Some(r) if !(r.is_finite() && r > 0.0 && r <= MAX_REPORT_REVOLUTIONS) => {
+            return Err(CaseError::Usage(format!(
+                "--revolutions {r}: must be a number of pinion revolutions greater than 0 and at most 1000"
+            )))
+        }
+        Some(r) => r,
+        None => default_revolutions(&geometry, &options.faults),
+    };
+    let mut report =
+        StiffnessReport::new(&geometry, &mesh, &options.faults, revolutions, options.mean.is_some());
+    if with_crack_table {
+        let (wheel, tooth, angle) = loaded.case.crack_table_site();
+        let ff = loaded.case.stiffness.fillet_foundation;
+        report.crack_table = Some(crack_table(&geometry, ff, wheel, tooth, angle)?);
+    }
+    Ok(StiffnessAnalysis { geometry, options, mesh, report, revolutions })
+}
+
+/// k(θ1) sampled over a span: the CSV of `geardyn stiffness --out` and Python's curve arrays.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StiffnessCurve {
+    /// Pinion angle θ1 from the entry of pair 0, rad.
+    pub theta1_rad: Vec<f64>,
+    /// Mesh stiffness, N/m.
+    pub k_n_per_m: Vec<f64>,
+    /// Pairs in contact.
+    pub pairs: Vec<usize>,
+    /// Stiffness of each pair slot (0 while the slot is empty), N/m: `slots[slot][sample]`.
+    pub slots: Vec<Vec<f64>>,
+}
+
+impl StiffnessCurve {
+    /// [`SAMPLES_PER_PERIOD`] samples per mesh period over `revolutions` pinion revolutions,
+    /// both ends included.
+    pub fn sample(mesh: &MeshStiffness, revolutions: f64) -> StiffnessCurve {
+        let kin = mesh.kinematics;
+        let n = ((revolutions * f64::from(kin.teeth[0])).round() as usize).max(1) * SAMPLES_PER_PERIOD;
+        let span = revolutions * 2.0 * PI;
+        let mut curve = StiffnessCurve {
+            theta1_rad: Vec::with_capacity(n + 1),
+            k_n_per_m: Vec::with_capacity(n + 1),
+            pairs: Vec::with_capacity(n + 1),
+            slots: vec![Vec::with_capacity(n + 1); kin.slots],
+        };
+        for i in 0..=n {
+            let theta = i as f64 / n as f64 * span;
+            let c = mesh.contacts(theta);
+            curve.theta1_rad.push(theta);
+            curve.k_n_per_m.push(c.total());
+            curve.pairs.push(c.len);
+            for slot in curve.slots.iter_mut() {
+                slot.push(0.0);
+            }
+            for contact in c.as_slice() {
+                curve.slots[contact.pair.slot][i] = contact.k;
+            }
+        }
+        curve
+    }
 }
