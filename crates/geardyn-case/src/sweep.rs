@@ -1,11 +1,18 @@
-//! The plan of a sweep: `--vary KEY=LIST` options expanded into the cartesian product of
-//! cases, numbered in a fixed order (the first `--vary` varies slowest), and the slice of it
-//! that a `--shard i/N` runs.
+//! Sweeps: `--vary KEY=LIST` options expanded into the cartesian product of cases, numbered in
+//! a fixed order (the first `--vary` varies slowest), the slice of it that a `--shard i/N`
+//! runs, and the run of one case into its row of `results.csv` ([`run_planned`]). The CLI runs
+//! the rows in parallel into a resumable folder; the Python module on any executor (Dask); both
+//! call [`summary_row`], so a row is the same whoever computes it.
+
+use serde::{Deserialize, Serialize};
 
 use crate::error::{CaseError, CaseResult};
+use crate::load::LoadedCase;
+use crate::pipeline::prepare;
+use crate::run::simulate;
 
 /// One `--vary` option: a key path and its values, as the `--set` text of each value.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Vary {
     /// Key path, e.g. `operating.speed_rpm`.
     pub key: String,
@@ -99,6 +106,82 @@ pub fn expand(varies: &[Vary]) -> Vec<PlannedCase> {
             PlannedCase { index, id: format!("c{index:0width$}"), values }
         })
         .collect()
+}
+
+/// Parses `--vary` options and checks that no key is varied twice.
+pub fn parse_varies(args: &[String]) -> CaseResult<Vec<Vary>> {
+    let varies = args.iter().map(|v| parse_vary(v)).collect::<CaseResult<Vec<_>>>()?;
+    for (i, v) in varies.iter().enumerate() {
+        if varies[..i].iter().any(|w| w.key == v.key) {
+            return Err(CaseError::Usage(format!(
+                "--vary {}: the key is varied twice; give all its values in one --vary",
+                v.key
+            )));
+        }
+    }
+    Ok(varies)
+}
+
+/// The result of one case of a sweep: one row of `results.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SweepRow {
+    /// Position in the full product.
+    pub index: usize,
+    /// Case id.
+    pub id: String,
+    /// The varied `(key, value)` pairs.
+    pub values: Vec<(String, String)>,
+    /// `ok` or `failed`.
+    pub status: String,
+    /// Why it failed.
+    pub error: Option<String>,
+    /// Summary scalars `(column, value)` in the order of [`crate::SUMMARY_COLUMNS`]; a column
+    /// without a value (a null indicator) is left out.
+    pub scalars: Vec<(String, f64)>,
+}
+
+/// The header of `results.csv`: `case_id, status, <varied keys…>, <columns…>, error`.
+pub fn results_header(varies: &[Vary], columns: &[&str]) -> Vec<String> {
+    let mut header = vec!["case_id".to_string(), "status".to_string()];
+    header.extend(varies.iter().map(|v| v.key.clone()));
+    header.extend(columns.iter().map(|c| c.to_string()));
+    header.push("error".into());
+    header
+}
+
+/// Simulates a case as `simulate` would (without its time series) and returns the summary
+/// scalars of its results row, or the error as one line.
+pub fn summary_row(case: &LoadedCase) -> Result<Vec<(String, f64)>, String> {
+    let run = prepare(case).and_then(|p| simulate(&p)).map_err(|e| e.to_string())?;
+    Ok(run.summary.scalars().into_iter().filter_map(|(c, v)| Some((c.to_string(), v?))).collect())
+}
+
+/// Runs one planned case on the base case (its values applied as `--set` overrides after the
+/// base's own). Never fails: an error, even a panic, becomes a `failed` row with its message.
+pub fn run_planned(base: &LoadedCase, case: &PlannedCase) -> SweepRow {
+    let sets: Vec<String> = case.values.iter().map(|(k, v)| format!("{k}={v}")).collect();
+    let outcome = match base.with_set(&sets) {
+        Ok(c) => std::panic::catch_unwind(|| summary_row(&c))
+            .unwrap_or_else(|_| Err("internal error (panic) in this case; please report it".into())),
+        Err(e) => Err(e.to_string()),
+    };
+    row_of(case, outcome)
+}
+
+/// The row of a case from its outcome.
+pub fn row_of(case: &PlannedCase, outcome: Result<Vec<(String, f64)>, String>) -> SweepRow {
+    let (status, error, scalars) = match outcome {
+        Ok(scalars) => ("ok", None, scalars),
+        Err(e) => ("failed", Some(e.replace('\n', " ")), Vec::new()),
+    };
+    SweepRow {
+        index: case.index,
+        id: case.id.clone(),
+        values: case.values.clone(),
+        status: status.into(),
+        error,
+        scalars,
+    }
 }
 
 /// A `--shard i/N` selection: cases with index ≡ i (mod N). 0 ≤ i < N.

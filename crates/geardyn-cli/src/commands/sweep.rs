@@ -5,18 +5,16 @@
 use std::path::Path;
 
 use geardyn_case::schema::Case;
-use geardyn_case::{prepare, simulate, LoadedCase, SUMMARY_COLUMNS};
+use geardyn_case::{prepare, LoadedCase, SUMMARY_COLUMNS};
 
 use crate::error::{CliError, CliResult};
 use crate::output::print_stdout;
 use crate::sweep::{self, SweepOptions};
 
-/// Simulates one case and returns the summary scalars of its results row (missing or null ones
-/// stay empty in the CSV).
+/// Simulates one case and returns the summary scalars of its results row (the library's
+/// [`geardyn_case::sweep::summary_row`], the same for Python's sweeps).
 fn run_case(case: &Case, path: &Path) -> Result<Vec<(String, f64)>, String> {
-    let loaded = LoadedCase { case: case.clone(), path: path.to_path_buf() };
-    let run = prepare(&loaded).and_then(|p| simulate(&p)).map_err(|e| e.to_string())?;
-    Ok(run.summary.scalars().into_iter().filter_map(|(c, v)| Some((c.to_string(), v?))).collect())
+    geardyn_case::sweep::summary_row(&LoadedCase { case: case.clone(), path: path.to_path_buf() })
 }
 
 /// Runs the command and prints what it did; with `plot`, plots the results.

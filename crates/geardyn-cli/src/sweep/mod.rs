@@ -16,7 +16,7 @@ use crate::error::{CliError, CliResult};
 use crate::output::io_error;
 use geardyn_case::load::parse_case;
 use geardyn_case::schema::Case;
-use geardyn_case::sweep::{expand, parse_vary, PlannedCase, Shard, Vary};
+use geardyn_case::sweep::{expand, parse_varies, row_of, PlannedCase, Shard, Vary};
 use store::{CaseResult, Manifest, SweepDir};
 
 /// What a sweep runs per case: the summary scalars `(column, value)` or the reason it failed.
@@ -71,15 +71,7 @@ pub fn run(
     let text =
         std::fs::read_to_string(&options.case).map_err(|e| io_error("read case file", &options.case, e))?;
     parse_case(&text, &options.case, &options.overrides)?; // the base case must be well-formed
-    let varies = options.varies.iter().map(|v| parse_vary(v)).collect::<Result<Vec<_>, _>>()?;
-    for (i, v) in varies.iter().enumerate() {
-        if varies[..i].iter().any(|w| w.key == v.key) {
-            return Err(CliError::Usage(format!(
-                "--vary {}: the key is varied twice; give all its values in one --vary",
-                v.key
-            )));
-        }
-    }
+    let varies = parse_varies(&options.varies)?;
     let shard = options.shard.as_deref().map(Shard::parse).transpose()?.unwrap_or(Shard::ALL);
     let planned = expand(&varies);
     stop_if_every_case_fails(&text, options, &planned, &varies, preflight)?;
@@ -175,18 +167,7 @@ fn run_case(case: &PlannedCase, text: &str, options: &SweepOptions, runner: &Run
             .unwrap_or_else(|_| Err("internal error (panic) in this case; please report it".into())),
         Err(e) => Err(e.to_string()),
     };
-    let (status, error, scalars) = match outcome {
-        Ok(scalars) => ("ok", None, scalars),
-        Err(e) => ("failed", Some(e.replace('\n', " ")), Vec::new()),
-    };
-    CaseResult {
-        index: case.index,
-        id: case.id.clone(),
-        values: case.values.clone(),
-        status: status.into(),
-        error,
-        scalars,
-    }
+    row_of(case, outcome)
 }
 
 #[cfg(test)]

@@ -29,22 +29,8 @@ pub struct Manifest {
     pub varies: Vec<Vary>,
 }
 
-/// The result of one case.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct CaseResult {
-    /// Position in the full product.
-    pub index: usize,
-    /// Case id.
-    pub id: String,
-    /// The varied `(key, value)` pairs.
-    pub values: Vec<(String, String)>,
-    /// `ok` or `failed`.
-    pub status: String,
-    /// Why it failed.
-    pub error: Option<String>,
-    /// Summary scalars `(column, value)` in a fixed order.
-    pub scalars: Vec<(String, f64)>,
-}
+/// The result of one case (the library's row of `results.csv`).
+pub use geardyn_case::sweep::SweepRow as CaseResult;
 
 /// An open sweep directory.
 #[derive(Debug)]
@@ -137,10 +123,7 @@ impl SweepDir {
             }
         }
         let mut w = csv::Writer::from_writer(Vec::new());
-        let mut header = vec!["case_id".to_string(), "status".to_string()];
-        header.extend(varies.iter().map(|v| v.key.clone()));
-        header.extend(columns.iter().map(|c| c.to_string()));
-        header.push("error".into());
+        let header = geardyn_case::sweep::results_header(varies, columns);
         w.write_record(&header).expect("in-memory CSV");
         for r in &results {
             let mut row = vec![r.id.clone(), r.status.clone()];
