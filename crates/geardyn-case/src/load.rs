@@ -51,7 +51,7 @@ impl LoadedCase {
     pub fn from_value(value: serde_json::Value, path: impl Into<PathBuf>) -> CaseResult<LoadedCase> {
         let path = path.into();
         let parse = |message: String| CaseError::Parse { path: path.clone(), message: with_hint(&message) };
-        let table: Table = Table::try_from(value).map_err(|e| parse(e.to_string()))?;
+        let table: Table = Table::try_from(without_nulls(value)).map_err(|e| parse(e.to_string()))?;
         let case = Case::deserialize(Value::Table(table)).map_err(|e| parse(e.to_string()))?;
         Ok(LoadedCase { case, path })
     }
@@ -97,6 +97,18 @@ impl LoadedCase {
     /// A path named in the case file, taken relative to the case file's directory.
     pub fn resolve(&self, relative: &str) -> PathBuf {
         self.path.parent().unwrap_or(Path::new(".")).join(relative)
+    }
+}
+
+/// A JSON value with every `null` member removed (a key not given: TOML has no null).
+fn without_nulls(value: serde_json::Value) -> serde_json::Value {
+    use serde_json::Value as J;
+    match value {
+        J::Object(map) => J::Object(
+            map.into_iter().filter(|(_, v)| !v.is_null()).map(|(k, v)| (k, without_nulls(v))).collect(),
+        ),
+        J::Array(items) => J::Array(items.into_iter().map(without_nulls).collect()),
+        other => other,
     }
 }
 
