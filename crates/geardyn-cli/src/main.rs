@@ -6,18 +6,13 @@
 // Checks are written `!(x > 0.0)` on purpose: the negation also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod case;
 mod commands;
-mod compare_plot;
 mod error;
-mod examples;
 mod output;
 mod plot;
 mod report;
-mod signal_plots;
-mod simulate_plot;
 mod sweep;
-mod sweep_plot;
-mod timeseries;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -15,9 +15,10 @@ use geardyn::signal::{
 use geardyn::signal::{Indicators, LineKind};
 use serde::Serialize;
 
+use crate::case::columns::read_columns;
 use crate::error::{CliError, CliResult};
-use crate::output::{io_error, print_stdout, write_atomic};
-use crate::signal_plots;
+use crate::output::{print_stdout, write_atomic};
+use crate::plot::signal;
 
 /// Arguments of `geardyn analyze`.
 #[derive(Debug, Args)]
@@ -125,8 +126,8 @@ pub fn run(args: &AnalyzeArgs) -> CliResult<()> {
     if let Some(dir) = &args.out {
         write_outputs(dir, &analysis, &json)?;
         if args.plot {
-            let time = signal_plots::SignalTrace { name: &args.column, values: &columns[0], fs: args.fs };
-            signal_plots::save_all(dir, "", &analysis, &time)?;
+            let time = signal::SignalTrace { name: &args.column, values: &columns[0], fs: args.fs };
+            signal::save_all(dir, "", &analysis, &time)?;
         }
     }
     Ok(())
@@ -151,48 +152,6 @@ fn check_args(args: &AnalyzeArgs) -> CliResult<()> {
         )));
     }
     Ok(())
-}
-
-/// Reads the named columns of a CSV file with a header row, as numbers. Errors name the file,
-/// the line and the column; an unknown column lists the columns there are.
-pub fn read_columns(path: &Path, names: &[&str]) -> CliResult<Vec<Vec<f64>>> {
-    let file = std::fs::File::open(path).map_err(|source| io_error("read", path, source))?;
-    let mut reader =
-        csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).flexible(true).from_reader(file);
-    let bad = |message: String| CliError::Usage(format!("`{}`: {message}", path.display()));
-    let header = reader.headers().map_err(|e| bad(format!("cannot read the header row: {e}")))?.clone();
-    let mut index = Vec::with_capacity(names.len());
-    for name in names {
-        match header.iter().position(|h| h == *name) {
-            Some(i) => index.push(i),
-            None => {
-                let list: Vec<&str> = header.iter().collect();
-                return Err(bad(format!("no column `{name}`; the columns are: {}", list.join(", "))));
-            }
-        }
-    }
-    let mut columns = vec![Vec::new(); names.len()];
-    for record in reader.records() {
-        let record = record.map_err(|e| bad(format!("cannot read a row: {e}")))?;
-        let line = record.position().map(|p| p.line()).unwrap_or(0);
-        for ((column, &i), name) in columns.iter_mut().zip(&index).zip(names) {
-            let cell = record.get(i).unwrap_or("");
-            match cell.parse::<f64>() {
-                Ok(v) if v.is_finite() => column.push(v),
-                _ => {
-                    return Err(bad(format!(
-                    "line {line}, column `{name}`: `{cell}` is not a finite number; fix or remove that row"
-                )))
-                }
-            }
-        }
-    }
-    if columns[0].is_empty() {
-        return Err(bad(
-            "the file has a header row but no data rows; give at least one revolution of samples".into(),
-        ));
-    }
-    Ok(columns)
 }
 
 /// Writes indicators.json and the CSV files into `dir`.

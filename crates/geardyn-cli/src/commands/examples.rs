@@ -2,8 +2,8 @@
 
 use std::path::Path;
 
+use crate::case::examples::EXAMPLES;
 use crate::error::{CliError, CliResult};
-use crate::examples::EXAMPLES;
 use crate::output::print_stdout;
 use geardyn_case::load::parse_case;
 

@@ -11,9 +11,9 @@ use geardyn_case::channels::row;
 use geardyn_case::{prepare, simulate_observed, Prepared, Run, RunError, Summary};
 
 use crate::error::{CliError, CliResult};
+use crate::output::timeseries::{CsvWriter, NpyWriter};
 use crate::output::{print_stdout, write_atomic};
-use crate::simulate_plot::{response_plot, Traces};
-use crate::timeseries::{CsvWriter, NpyWriter};
+use crate::plot::response::{response_plot, Traces};
 
 /// Command-line switches of `simulate`.
 #[derive(Debug, Clone)]
@@ -145,8 +145,8 @@ fn analysis_plots(run: &geardyn_case::RunAnalysis, dir: &Path) -> CliResult<()> 
     let Some(a) = &run.analysis else { return Ok(()) };
     let name = "dte_m";
     for (stem, figure) in [
-        ("spectrum", crate::signal_plots::spectrum_figure(a, name)),
-        ("tsa", crate::signal_plots::tsa_figure(a, name)),
+        ("spectrum", crate::plot::signal::spectrum_figure(a, name)),
+        ("tsa", crate::plot::signal::tsa_figure(a, name)),
     ] {
         for ext in ["png", "svg"] {
             crate::plot::save(&figure, &dir.join(format!("{stem}.{ext}")))?;

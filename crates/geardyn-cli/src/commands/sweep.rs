@@ -31,7 +31,7 @@ pub fn run(options: &SweepOptions, plot: Option<&Path>) -> CliResult<()> {
             .iter()
             .map(|v| v.split_once('=').map_or(v.as_str(), |(k, _)| k.trim()).to_string())
             .collect();
-        crate::sweep_plot::plot_results(&outcome.results, file, &keys, z1)?;
+        crate::plot::sweep::plot_results(&outcome.results, file, &keys, z1)?;
     }
     print_stdout(&format!(
         "geardyn sweep — {}: {} cases run now ({} ok, {} failed), {} already done; {} rows in {}\n",

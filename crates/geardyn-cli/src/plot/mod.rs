@@ -12,6 +12,11 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::error::{CliError, CliResult};
+pub mod compare;
+pub mod response;
+pub mod signal;
+pub mod sweep;
+
 use crate::output::{write_atomic, AtomicFile};
 
 /// A figure: panels stacked top to bottom under one title.

@@ -5,6 +5,8 @@
 use std::io::Write;
 use std::path::Path;
 
+pub mod timeseries;
+
 use crate::error::{CliError, CliResult};
 
 /// Writes `bytes` to `path` atomically.

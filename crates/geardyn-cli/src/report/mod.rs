@@ -1,6 +1,8 @@
 //! Text reports for the terminal: a plain table of name, unit and values, and the geometry
 //! table of `geardyn geometry`. (The JSON reports live in `geardyn_case`.)
 
+pub mod compare;
+
 use geardyn_case::GeometryReport;
 
 /// The geometry report as a readable table in engineering units.

@@ -6,10 +6,10 @@
 
 use std::path::Path;
 
-use crate::commands::compare::{Comparison, Row};
 use crate::error::{CliError, CliResult};
+use crate::plot::signal::engineering_scale;
 use crate::plot::{Figure, Marker, Panel, Series};
-use crate::signal_plots::engineering_scale;
+use crate::report::compare::{Comparison, Row};
 use geardyn_case::analysis::RunAnalysis;
 
 /// The plot file must end in .png or .svg (checked before any work).

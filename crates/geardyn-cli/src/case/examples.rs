@@ -1,0 +1,12 @@
+//! The example cases shipped in `examples/`, embedded in the binary so that
+//! `geardyn examples` works from any directory.
+
+/// (file name, contents) of every shipped example.
+pub const EXAMPLES: &[(&str, &str)] = &[
+    ("paper.toml", include_str!("../../../../examples/paper.toml")),
+    ("paper-friction.toml", include_str!("../../../../examples/paper-friction.toml")),
+    ("paper-crack-10.toml", include_str!("../../../../examples/paper-crack-10.toml")),
+    ("paper-crack-20.toml", include_str!("../../../../examples/paper-crack-20.toml")),
+    ("paper-crack-35.toml", include_str!("../../../../examples/paper-crack-35.toml")),
+    ("speed-sweep.toml", include_str!("../../../../examples/speed-sweep.toml")),
+];
