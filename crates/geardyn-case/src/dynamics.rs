@@ -85,7 +85,7 @@ fn drive(case: &Case, speed: f64, torque: f64) -> Result<Drive, InvalidKey> {
     }
     Ok(match op.drive {
         DriveName::Motor => {
-            let slip = op.motor_slip.unwrap_or(0.02);
+            let slip = op.motor_slip.unwrap_or(geardyn::dynamics::drive::DEFAULT_MOTOR_SLIP);
             if !(slip > 0.0 && slip < 1.0) {
                 return Err(invalid(
                     "operating.motor_slip",

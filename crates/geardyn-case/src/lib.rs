@@ -47,6 +47,11 @@ pub mod stiffness_report;
 pub mod summary;
 pub mod sweep;
 
+/// The README's Rust examples, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;
+
 pub use analysis::{AnalysisSummary, RunAnalysis, RunAnalyzer};
 pub use channels::{channels, Channel};
 pub use error::{CaseError, CaseResult, InvalidKey};

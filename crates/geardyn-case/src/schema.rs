@@ -262,7 +262,10 @@ pub struct DampingSection {
 
 impl Default for DampingSection {
     fn default() -> Self {
-        DampingSection { ratio: 0.08, model: DampingModelName::Proportional }
+        DampingSection {
+            ratio: geardyn::dynamics::Damping::default().ratio,
+            model: DampingModelName::Proportional,
+        }
     }
 }
 

@@ -108,7 +108,12 @@ fn method(s: &SimulationSection, ctx: &RunContext) -> Result<Method, InvalidKey>
     let period = 1.0 / ctx.natural_frequency;
     match s.solver() {
         SolverName::Dopri5 => {
-            let rtol = s.rtol.unwrap_or(1e-8);
+            let Method::DormandPrince { rtol: default_rtol, atol: default_atol } =
+                SolverOptions::default().method
+            else {
+                unreachable!("the library's default solver is Dormand–Prince")
+            };
+            let rtol = s.rtol.unwrap_or(default_rtol);
             if !(rtol > 0.0 && rtol < 1.0) {
                 return Err(invalid(
                     "simulation.rtol",
@@ -119,7 +124,7 @@ fn method(s: &SimulationSection, ctx: &RunContext) -> Result<Method, InvalidKey>
             }
             let atol = positive_key(
                 "simulation.atol",
-                s.atol.unwrap_or(1e-12),
+                s.atol.unwrap_or(default_atol),
                 "give the absolute tolerance in metres along the line of action, e.g. 1e-12",
             )?;
             Ok(Method::DormandPrince { rtol, atol })

@@ -160,3 +160,27 @@ fn backlash_at_light_load_and_high_speed_loses_contact_and_impacts() {
     let peak = s.iter().map(|x| x.mesh.mesh_force).fold(f64::MIN, f64::max);
     assert!(peak > 2.0 * static_force, "impact force {peak} N vs static {static_force} N");
 }
+
+/// Issue 10: an option struct built in code is checked as strictly as one from a case file —
+/// a negative friction coefficient, a negative bearing friction, a zero smoothing velocity and a
+/// damping ratio of 1 are each refused by `TorsionalModel::new` (through
+/// `DynamicsOptions::validate`), and the seed's options pass.
+#[test]
+fn options_built_in_code_are_validated() {
+    use geardyn::dynamics::{Damping, TorsionalModel};
+    let g = geometry(0.0);
+    let mesh = || constant_mesh(&g, K_MEAN);
+    let ok = paper_options(&g);
+    assert!(ok.validate().is_ok());
+    let bad = [
+        DynamicsOptions { friction: FrictionModel::Coulomb { mu: -1.0 }, ..ok.clone() },
+        DynamicsOptions { bearing: Some(BearingFriction { coefficient: -0.1, radius: 0.03 }), ..ok.clone() },
+        DynamicsOptions { friction_smoothing: Some(0.0), ..ok.clone() },
+        DynamicsOptions { damping: Damping { ratio: 1.0, ..Damping::default() }, ..ok.clone() },
+        DynamicsOptions { speed: f64::NAN, ..ok.clone() },
+    ];
+    for options in bad {
+        assert!(options.validate().is_err(), "{options:?}");
+        assert!(TorsionalModel::new(&g, mesh(), &options).is_err(), "{options:?}");
+    }
+}

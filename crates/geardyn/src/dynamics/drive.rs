@@ -19,6 +19,10 @@ pub struct Ripple {
     pub phase: f64,
 }
 
+/// Slip of the motor at its rated torque when none is given: 2 %, typical of induction motors
+/// (1–5 %) and what the seed's examples use.
+pub const DEFAULT_MOTOR_SLIP: f64 = 0.02;
+
 /// How the pinion is driven.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Drive {

@@ -60,7 +60,7 @@ impl DynamicsOptions {
     pub fn motor(speed: f64, torque: f64, gear_ratio: f64) -> DynamicsOptions {
         DynamicsOptions {
             speed,
-            drive: Drive::Motor { rated_torque: torque, rated_speed: speed, slip: 0.02 },
+            drive: Drive::Motor { rated_torque: torque, rated_speed: speed, slip: drive::DEFAULT_MOTOR_SLIP },
             load: Load::Torque { torque: gear_ratio * torque },
             damping: Damping::default(),
             friction: FrictionModel::None,
@@ -69,6 +69,24 @@ impl DynamicsOptions {
             transmission_error: TransmissionError::default(),
             pitch_point_events: None,
         }
+    }
+
+    /// Checks every option (speed > 0, drive, load, damping, friction model, smoothing velocity
+    /// > 0, bearing friction): the one place their ranges are enforced, so an option struct
+    /// built in code is checked as strictly as one from a case file.
+    pub fn validate(&self) -> Result<()> {
+        require_positive("nominal pinion speed", self.speed)?;
+        self.drive.validate()?;
+        self.load.validate()?;
+        self.damping.validate()?;
+        self.friction.validate()?;
+        if let Some(v) = self.friction_smoothing {
+            require_positive("friction smoothing velocity", v)?;
+        }
+        if let Some(b) = &self.bearing {
+            b.validate()?;
+        }
+        Ok(())
     }
 }
 
@@ -79,13 +97,7 @@ impl TorsionalModel {
         mesh: MeshStiffness,
         options: &DynamicsOptions,
     ) -> Result<TorsionalModel> {
-        require_positive("nominal pinion speed", options.speed)?;
-        options.drive.validate()?;
-        options.load.validate()?;
-        options.damping.validate()?;
-        if let Some(v) = options.friction_smoothing {
-            require_positive("friction smoothing velocity", v)?;
-        }
+        options.validate()?;
         let pitch = options.pitch_point_events.unwrap_or(false);
         let offsets = mesh.kinematics.event_offsets(pitch);
         let reduced_mass = geometry.reduced_mass;

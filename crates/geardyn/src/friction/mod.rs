@@ -226,11 +226,17 @@ pub struct BearingFriction {
 impl BearingFriction {
     /// A bearing friction with μ_b ≥ 0 and r_b > 0, checked.
     pub fn new(coefficient: f64, radius: f64) -> Result<BearingFriction> {
-        if !(coefficient.is_finite() && coefficient >= 0.0) {
-            return Err(Error::InvalidFrictionCoefficient { value: coefficient });
+        let b = BearingFriction { coefficient, radius };
+        b.validate()?;
+        Ok(b)
+    }
+
+    /// Checks μ_b finite and ≥ 0, r_b > 0.
+    pub fn validate(&self) -> Result<()> {
+        if !(self.coefficient.is_finite() && self.coefficient >= 0.0) {
+            return Err(Error::InvalidFrictionCoefficient { value: self.coefficient });
         }
-        require_positive("bearing friction radius", radius)?;
-        Ok(BearingFriction { coefficient, radius })
+        require_positive("bearing friction radius", self.radius)
     }
 
     /// T_b = μ_b r_b |F| sgn(ω) for a bearing load F (N) and shaft speed ω (rad/s), N m.
