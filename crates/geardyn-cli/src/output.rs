@@ -3,7 +3,7 @@
 //! and to stdout without panicking when the reader goes away (`geardyn … | head`).
 
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use crate::error::{CliError, CliResult};
 
@@ -81,9 +81,42 @@ pub fn print_stdout(text: &str) {
     let _ = out.write_all(text.as_bytes()).and_then(|_| out.flush());
 }
 
+/// `file` in `dir` as the user would type it: `--out out/` gives `out/timeseries.csv`, not
+/// `out//timeseries.csv` (repeated and trailing separators and inner `.` dropped, a leading `./`
+/// kept as typed).
+pub fn shown(dir: &Path, file: impl AsRef<Path>) -> String {
+    tidy(&dir.join(file))
+}
+
+/// A path as the user would type it (see [`shown`]).
+pub fn tidy(path: &Path) -> String {
+    path.components().collect::<PathBuf>().display().to_string()
+}
+
+/// The line `wrote a, b` naming the files a command wrote (see [`tidy`]); empty when none.
+pub fn wrote(files: &[Option<&Path>]) -> String {
+    let names: Vec<String> = files.iter().flatten().map(|p| tidy(p)).collect();
+    if names.is_empty() {
+        String::new()
+    } else {
+        format!("wrote {}\n", names.join(", "))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn shown_paths_have_no_doubled_or_trailing_separators() {
+        assert_eq!(shown(Path::new("out/"), "timeseries.csv"), "out/timeseries.csv");
+        assert_eq!(shown(Path::new("out//"), "timeseries.csv"), "out/timeseries.csv");
+        assert_eq!(shown(Path::new("out"), "timeseries.csv"), "out/timeseries.csv");
+        assert_eq!(shown(Path::new("./runs//a/"), "summary.json"), "./runs/a/summary.json");
+        assert_eq!(shown(Path::new("/tmp/x/"), "k.png"), "/tmp/x/k.png");
+        assert_eq!(tidy(Path::new("figs//k.png")), "figs/k.png");
+        assert_eq!(tidy(Path::new("k.png")), "k.png");
+    }
 
     #[test]
     fn an_atomic_write_leaves_only_the_file_readable_by_others() {

@@ -103,7 +103,7 @@ pub fn run(dirs: &[PathBuf], json: bool, plot: Option<&Path>) -> CliResult<()> {
         let analyses = comparison.runs.iter().map(reanalyse).collect::<CliResult<Vec<RunAnalysis>>>()?;
         crate::compare_plot::save(&comparison, &analyses, path)?;
         if !json {
-            print_stdout(&format!("wrote {}\n", path.display()));
+            print_stdout(&format!("wrote {}\n", crate::output::tidy(path)));
         }
     }
     Ok(())

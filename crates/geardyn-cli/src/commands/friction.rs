@@ -18,7 +18,7 @@ use crate::case::{Case, StiffnessModelName};
 use crate::error::{CliError, CliResult};
 use crate::friction_case::{friction_model, operating_point, smoothing};
 use crate::input::load_case;
-use crate::output::{print_stdout, write_atomic};
+use crate::output::{print_stdout, write_atomic, wrote};
 use crate::plot::{self, Band, Figure, Marker, Panel, Series};
 use crate::report::Table;
 
@@ -62,7 +62,8 @@ pub fn run(path: &Path, overrides: &[String], outputs: Outputs<'_>) -> CliResult
         let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");
         print_stdout(&format!("{text}\n"));
     } else {
-        print_stdout(&format!("geardyn friction — {}\n\n{}", path.display(), report.to_text()));
+        let files = wrote(&[outputs.out, outputs.plot]);
+        print_stdout(&format!("geardyn friction — {}\n\n{}{files}", path.display(), report.to_text()));
     }
     Ok(())
 }

@@ -16,7 +16,7 @@ use crate::commands::geometry::build as build_geometry;
 use crate::dynamics_case::dynamics_options;
 use crate::error::{CliError, CliResult};
 use crate::input::{load_case, LoadedCase};
-use crate::output::{print_stdout, write_atomic};
+use crate::output::{print_stdout, shown, write_atomic};
 use crate::report::GeometryReport;
 use crate::run_analysis::{analyzer_for, RunAnalysis};
 use crate::simulate_plot::{response_plot, Traces};
@@ -87,9 +87,9 @@ pub fn run(path: &Path, overrides: &[String], args: &SimulateArgs) -> CliResult<
     let summary = write_outputs(&loaded.case, &prepared, args)?;
     let elapsed = started.elapsed().as_secs_f64();
     let mut text = format!(
-        "geardyn simulate — {}\nwrote {}/timeseries.csv ({} rows × {} columns){}, summary.json{}\n",
+        "geardyn simulate — {}\nwrote {} ({} rows × {} columns){}, summary.json{}\n",
         path.display(),
-        args.out.display(),
+        shown(&args.out, "timeseries.csv"),
         summary.run.samples,
         summary.run.columns.len(),
         if args.npy { ", timeseries.npy" } else { "" },
@@ -109,6 +109,12 @@ pub fn run(path: &Path, overrides: &[String], args: &SimulateArgs) -> CliResult<
         "{:.3} s simulated in {elapsed:.3} s\n",
         prepared.run.settle + prepared.run.duration
     ));
+    if !args.plot {
+        text.push_str(&format!(
+            "add --plot for response, spectrum and TSA pictures ({} …)\n",
+            shown(&args.out, "response.png")
+        ));
+    }
     print_stdout(&text);
     Ok(())
 }

@@ -19,7 +19,7 @@ use geardyn::{Geometry, MeshStiffness, StiffnessOptions};
 
 use crate::error::{CliError, CliResult};
 use crate::input::load_case;
-use crate::output::{print_stdout, write_atomic};
+use crate::output::{print_stdout, write_atomic, wrote};
 use crate::plot::{save, Band, Figure, Panel, Series};
 use crate::stiffness_report::{crack_table, default_revolutions, StiffnessReport, SAMPLES_PER_PERIOD};
 
@@ -65,7 +65,8 @@ pub fn run(path: &Path, overrides: &[String], args: &StiffnessArgs) -> CliResult
         let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");
         print_stdout(&format!("{text}\n"));
     } else {
-        print_stdout(&format!("geardyn stiffness — {}\n\n{}", path.display(), to_text(&report)));
+        let files = wrote(&[args.out.as_deref(), args.plot.as_deref()]);
+        print_stdout(&format!("geardyn stiffness — {}\n\n{}{files}", path.display(), to_text(&report)));
     }
     Ok(())
 }

@@ -79,7 +79,8 @@ pub fn run(options: &SweepOptions, plot: Option<&Path>) -> CliResult<()> {
         outcome.failed,
         outcome.skipped,
         outcome.rows,
-        outcome.results.display()
+        crate::output::tidy(&outcome.results)
     ));
+    print_stdout(&crate::output::wrote(&[plot]));
     Ok(())
 }

@@ -1,0 +1,69 @@
+//! A newcomer's first commands (issue 18): written paths printed as the user typed the folder
+//! (no `out//timeseries.csv`), `simulate` without `--plot` saying how to get the pictures, and
+//! the written files of `stiffness`, `compare --plot` named on stdout.
+
+mod common;
+use common::*;
+
+/// `simulate` of the paper case, one revolution, into `out` (a folder given as typed).
+fn quick_simulate(out: &str, extra: &[&str]) -> String {
+    let mut args = vec![
+        "simulate",
+        "examples/paper.toml",
+        "--out",
+        out,
+        "--set",
+        "simulation.revolutions=1",
+        "--set",
+        "simulation.settle_revolutions=1",
+    ];
+    args.extend_from_slice(extra);
+    ok(&args)
+}
+
+#[test]
+fn simulate_with_a_trailing_slash_prints_single_separators_and_the_plot_hint() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = format!("{}/", dir.path().display());
+    let text = quick_simulate(&out, &[]);
+    assert!(!text.contains("//"), "doubled separator in:\n{text}");
+    let expected = format!("wrote {}/timeseries.csv (", dir.path().display());
+    assert!(text.contains(&expected), "expected `{expected}` in:\n{text}");
+    let last = text.lines().last().unwrap();
+    assert!(last.contains("--plot"), "the last line must say how to get the plots: {last}");
+    assert!(last.contains(&format!("{}/response.png", dir.path().display())), "{last}");
+}
+
+#[test]
+fn simulate_with_plot_drops_the_hint_and_writes_the_pictures() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = format!("{}//", dir.path().display());
+    let text = quick_simulate(&out, &["--plot"]);
+    assert!(!text.contains("//"), "{text}");
+    assert!(!text.contains("add --plot"), "{text}");
+    for file in ["response.png", "spectrum.png", "tsa.png"] {
+        assert!(dir.path().join(file).is_file(), "{file} missing");
+    }
+}
+
+#[test]
+fn stiffness_names_the_files_it_wrote_without_doubled_separators() {
+    let dir = tempfile::tempdir().unwrap();
+    let plot = format!("{}//k.png", dir.path().display());
+    let csv = format!("{}/k.csv", dir.path().display());
+    let text = ok(&["stiffness", "examples/paper.toml", "--plot", &plot, "--out", &csv]);
+    let expected = format!("wrote {csv}, {}/k.png", dir.path().display());
+    assert!(text.contains(&expected), "expected `{expected}` in:\n{text}");
+    assert!(dir.path().join("k.png").is_file());
+}
+
+#[test]
+fn compare_plot_is_named_as_typed() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = format!("{}/run/", dir.path().display());
+    quick_simulate(&run, &[]);
+    let plot = format!("{}//compare.png", dir.path().display());
+    let text = ok(&["compare", &run, &run, "--plot", &plot]);
+    let expected = format!("wrote {}/compare.png", dir.path().display());
+    assert!(text.contains(&expected), "expected `{expected}` in:\n{text}");
+}
