@@ -35,9 +35,12 @@ use clap::{Args, Parser, Subcommand};
 
 use crate::error::CliResult;
 
+/// `geardyn --version`: the package version and the commit it was built from (build.rs).
+const VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), " (commit ", env!("GEARDYN_COMMIT"), ")");
+
 /// Spur gear-pair dynamics: geometry, mesh stiffness, friction, faults, vibration signals.
 #[derive(Debug, Parser)]
-#[command(name = "geardyn", version, about, long_about = None)]
+#[command(name = "geardyn", version = VERSION, about, long_about = None)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -1,6 +1,6 @@
 //! A newcomer's first commands (issue 18): written paths printed as the user typed the folder
 //! (no `out//timeseries.csv`), `simulate` without `--plot` saying how to get the pictures, and
-//! the written files of `stiffness`, `compare --plot` named on stdout.
+//! the written files of `stiffness`, `compare --plot` named on stdout; `--version` with the commit.
 
 mod common;
 use common::*;
@@ -66,4 +66,14 @@ fn compare_plot_is_named_as_typed() {
     let text = ok(&["compare", &run, &run, "--plot", &plot]);
     let expected = format!("wrote {}/compare.png", dir.path().display());
     assert!(text.contains(&expected), "expected `{expected}` in:\n{text}");
+}
+
+#[test]
+fn version_names_the_package_version_and_a_commit() {
+    let text = ok(&["--version"]);
+    assert!(text.starts_with(&format!("geardyn {} (commit ", env!("CARGO_PKG_VERSION"))), "{text}");
+    let commit = text.trim().rsplit_once("(commit ").unwrap().1.trim_end_matches(')');
+    let hash = commit.trim_end_matches("-dirty");
+    let is_hash = hash.len() >= 7 && hash.chars().all(|c| c.is_ascii_hexdigit());
+    assert!(is_hash || commit == "unknown", "not a short hash or `unknown`: {commit}");
 }
