@@ -31,7 +31,7 @@ mod timeseries;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, CommandFactory, Parser, Subcommand};
 
 use crate::error::CliResult;
 
@@ -150,6 +150,18 @@ enum Command {
         /// Name of an example to print.
         name: Option<String>,
     },
+    /// Print a shell completion script, e.g. `geardyn completions bash > ~/.local/share/bash-completion/completions/geardyn`.
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the man page geardyn(1) as roff, or write it and one page per command to --out DIR.
+    Man {
+        /// Directory for geardyn.1, geardyn-simulate.1, … (created if needed).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
 }
 
 /// The case file and its overrides, common to every command.
@@ -186,6 +198,8 @@ fn run(cli: Cli) -> CliResult<()> {
         }
         Command::Analyze(args) => commands::analyze::run(&args),
         Command::Compare { runs, json, plot } => commands::compare::run(&runs, json, plot.as_deref()),
+        Command::Completions { shell } => commands::shell::completions(shell, Cli::command()),
+        Command::Man { out } => commands::shell::man(Cli::command(), out.as_deref()),
     }
 }
 

@@ -1,6 +1,7 @@
 //! A newcomer's first commands (issue 18): written paths printed as the user typed the folder
 //! (no `out//timeseries.csv`), `simulate` without `--plot` saying how to get the pictures, and
-//! the written files of `stiffness`, `compare --plot` named on stdout; `--version` with the commit.
+//! the written files of `stiffness`, `compare --plot` named on stdout; `--version` with the commit;
+//! shell completions and man pages generated from the clap definitions.
 
 mod common;
 use common::*;
@@ -76,4 +77,30 @@ fn version_names_the_package_version_and_a_commit() {
     let hash = commit.trim_end_matches("-dirty");
     let is_hash = hash.len() >= 7 && hash.chars().all(|c| c.is_ascii_hexdigit());
     assert!(is_hash || commit == "unknown", "not a short hash or `unknown`: {commit}");
+}
+
+#[test]
+fn completions_for_every_shell_know_the_commands() {
+    let bash = ok(&["completions", "bash"]);
+    assert!(bash.contains("simulate") && bash.contains("compare"), "{bash}");
+    assert!(bash.contains("complete "), "not a bash completion script");
+    for shell in ["zsh", "fish"] {
+        assert!(ok(&["completions", shell]).contains("simulate"), "{shell}");
+    }
+    let e = geardyn(&["completions", "tcsh"]);
+    assert_eq!(e.status.code(), Some(2), "an unknown shell is a usage error");
+}
+
+#[test]
+fn the_man_page_is_roff_with_every_command() {
+    let page = ok(&["man"]);
+    assert!(page.contains(".TH"), "no .TH title line:\n{page}");
+    assert!(page.contains("simulate") && page.contains("stiffness"), "{page}");
+    let dir = tempfile::tempdir().unwrap();
+    let text = ok(&["man", "--out", dir.path().to_str().unwrap()]);
+    assert!(text.starts_with("wrote "), "{text}");
+    for file in ["geardyn.1", "geardyn-simulate.1", "geardyn-compare.1"] {
+        let roff = std::fs::read_to_string(dir.path().join(file)).unwrap();
+        assert!(roff.contains(".TH"), "{file}");
+    }
 }
