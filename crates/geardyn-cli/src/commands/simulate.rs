@@ -93,7 +93,7 @@ pub fn run(path: &Path, overrides: &[String], args: &SimulateArgs) -> CliResult<
         summary.run.samples,
         summary.run.columns.len(),
         if args.npy { ", timeseries.npy" } else { "" },
-        if args.plot { ", response, spectrum and tsa plots (.png, .svg)" } else { "" },
+        if args.plot { ", pictures response.png, spectrum.png, tsa.png (and .svg)" } else { "" },
     );
     text.push_str(&format!("solver {}: {}\n", summary.solver.method, summary.solver.stats));
     text.push_str(&format!(
