@@ -12,9 +12,9 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::plan::{PlannedCase, Shard, Vary};
 use crate::error::{CliError, CliResult};
 use crate::output::{io_error, write_atomic};
+use geardyn_case::sweep::{PlannedCase, Shard, Vary};
 
 /// What a sweep is: a re-run into the same directory must match it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -122,14 +122,14 @@ impl SweepDir {
     /// Writes the results CSV of the shard's finished cases, in case order. Columns:
     /// `case_id, status, <varied keys…>, <columns…>, error`: the same header for every shard,
     /// so shard files concatenate (without their first lines) into the whole. Returns
-    /// (path, rows).
+    /// (path, rows, rows whose case failed).
     pub fn assemble(
         &self,
         planned: &[PlannedCase],
         shard: Shard,
         varies: &[Vary],
         columns: &[&str],
-    ) -> CliResult<(PathBuf, usize)> {
+    ) -> CliResult<(PathBuf, usize, usize)> {
         let mut results = Vec::new();
         for case in planned.iter().filter(|c| shard.contains(c.index)) {
             if let Some(r) = self.load(&case.id)? {
@@ -155,14 +155,15 @@ impl SweepDir {
         let bytes = w.into_inner().expect("in-memory CSV");
         let path = self.results_path(shard);
         write_atomic(&path, &bytes)?;
-        Ok((path, results.len()))
+        let failed = results.iter().filter(|r| r.status != "ok").count();
+        Ok((path, results.len(), failed))
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::plan::expand;
     use super::*;
+    use geardyn_case::sweep::expand;
 
     fn manifest() -> Manifest {
         Manifest {
@@ -193,8 +194,8 @@ mod tests {
         store.record(&result(&planned[2], true)).unwrap();
         store.record(&result(&planned[0], false)).unwrap();
         assert!(store.is_done("c000002") && !store.is_done("c000001"));
-        let (path, rows) = store.assemble(&planned, Shard::ALL, &m.varies, &["dte_rms_m"]).unwrap();
-        assert_eq!(rows, 2);
+        let (path, rows, failed) = store.assemble(&planned, Shard::ALL, &m.varies, &["dte_rms_m"]).unwrap();
+        assert_eq!((rows, failed), (2, 1));
         let text = std::fs::read_to_string(path).unwrap();
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines[0], "case_id,status,a.b,dte_rms_m,error");
