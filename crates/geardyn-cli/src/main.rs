@@ -17,13 +17,16 @@ mod sweep;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, CommandFactory, Parser, Subcommand};
 
 use crate::error::CliResult;
 
+/// `geardyn --version`: the package version and the commit it was built from (build.rs).
+const VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), " (commit ", env!("GEARDYN_COMMIT"), ")");
+
 /// Spur gear-pair dynamics: geometry, mesh stiffness, friction, faults, vibration signals.
 #[derive(Debug, Parser)]
-#[command(name = "geardyn", version, about, long_about = None)]
+#[command(name = "geardyn", version = VERSION, about, long_about = None)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -133,6 +136,18 @@ enum Command {
         /// Name of an example to print.
         name: Option<String>,
     },
+    /// Print a shell completion script, e.g. `geardyn completions bash > ~/.local/share/bash-completion/completions/geardyn`.
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the man page geardyn(1) as roff, or write it and one page per command to --out DIR.
+    Man {
+        /// Directory for geardyn.1, geardyn-simulate.1, … (created if needed).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
 }
 
 /// The case file and its overrides, common to every command.
@@ -169,6 +184,8 @@ fn run(cli: Cli) -> CliResult<()> {
         }
         Command::Analyze(args) => commands::analyze::run(&args),
         Command::Compare { runs, json, plot } => commands::compare::run(&runs, json, plot.as_deref()),
+        Command::Completions { shell } => commands::shell::completions(shell, Cli::command()),
+        Command::Man { out } => commands::shell::man(Cli::command(), out.as_deref()),
     }
 }
 

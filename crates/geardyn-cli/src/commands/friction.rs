@@ -13,7 +13,7 @@ use geardyn_case::friction_report::{
 };
 
 use crate::error::CliResult;
-use crate::output::{print_stdout, write_atomic};
+use crate::output::{print_stdout, write_atomic, wrote};
 use crate::plot::{self, Band, Figure, Marker, Panel, Series};
 use crate::report::Table;
 
@@ -41,7 +41,8 @@ pub fn run(path: &Path, overrides: &[String], outputs: Outputs<'_>) -> CliResult
         let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");
         print_stdout(&format!("{text}\n"));
     } else {
-        print_stdout(&format!("geardyn friction — {}\n\n{}", path.display(), to_text(&report)));
+        let files = wrote(&[outputs.out, outputs.plot]);
+        print_stdout(&format!("geardyn friction — {}\n\n{}{files}", path.display(), to_text(&report)));
     }
     Ok(())
 }

@@ -12,7 +12,7 @@ use geardyn_case::{prepare, simulate_observed, Prepared, Run, RunError, Summary}
 
 use crate::error::{CliError, CliResult};
 use crate::output::timeseries::{CsvWriter, NpyWriter};
-use crate::output::{print_stdout, write_atomic};
+use crate::output::{print_stdout, shown, write_atomic};
 use crate::plot::response::{response_plot, Traces};
 
 /// Command-line switches of `simulate`.
@@ -34,13 +34,13 @@ pub fn run(path: &Path, overrides: &[String], args: &SimulateArgs) -> CliResult<
     let summary = write_outputs(&prepared, args)?;
     let elapsed = started.elapsed().as_secs_f64();
     let mut text = format!(
-        "geardyn simulate — {}\nwrote {}/timeseries.csv ({} rows × {} columns){}, summary.json{}\n",
+        "geardyn simulate — {}\nwrote {} ({} rows × {} columns){}, summary.json{}\n",
         path.display(),
-        args.out.display(),
+        shown(&args.out, "timeseries.csv"),
         summary.run.samples,
         summary.run.columns.len(),
         if args.npy { ", timeseries.npy" } else { "" },
-        if args.plot { ", response, spectrum and tsa plots (.png, .svg)" } else { "" },
+        if args.plot { ", pictures response.png, spectrum.png, tsa.png (and .svg)" } else { "" },
     );
     text.push_str(&format!("solver {}: {}\n", summary.solver.method, summary.solver.stats));
     text.push_str(&format!(
@@ -56,6 +56,12 @@ pub fn run(path: &Path, overrides: &[String], args: &SimulateArgs) -> CliResult<
         "{:.3} s simulated in {elapsed:.3} s\n",
         prepared.run.settle + prepared.run.duration
     ));
+    if !args.plot {
+        text.push_str(&format!(
+            "add --plot for response, spectrum and TSA pictures ({} …)\n",
+            shown(&args.out, "response.png")
+        ));
+    }
     print_stdout(&text);
     Ok(())
 }

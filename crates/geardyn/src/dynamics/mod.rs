@@ -71,8 +71,8 @@ impl DynamicsOptions {
         }
     }
 
-    /// Checks every option (speed > 0, drive, load, damping, friction model, smoothing velocity
-    /// > 0, bearing friction): the one place their ranges are enforced, so an option struct
+    /// Checks every option (speed > 0, drive, load, damping, friction model, smoothing
+    /// velocity > 0, bearing friction): the one place their ranges are enforced, so an option struct
     /// built in code is checked as strictly as one from a case file.
     pub fn validate(&self) -> Result<()> {
         require_positive("nominal pinion speed", self.speed)?;
