@@ -228,7 +228,7 @@ impl StiffnessReport {
 /// None (with the reason as a warning) if the tooth geometry defeats the model.
 fn pe_reference(geometry: &Geometry) -> (Option<PeReport>, Vec<String>) {
     let options = StiffnessOptions {
-        model: StiffnessModel::PotentialEnergy { fillet_foundation: true },
+        model: StiffnessModel::PotentialEnergy { fillet_foundation: true, tooth_form: geardyn::ToothForm::Classic },
         mean: None,
         faults: vec![],
     };
@@ -286,7 +286,7 @@ pub fn crack_table(
     angle: f64,
 ) -> CliResult<CrackTable> {
     let build = |faults: Vec<Fault>| {
-        let model = StiffnessModel::PotentialEnergy { fillet_foundation };
+        let model = StiffnessModel::PotentialEnergy { fillet_foundation, tooth_form: geardyn::ToothForm::Classic };
         MeshStiffness::build(geometry, &StiffnessOptions { model, mean: None, faults })
             .map_err(|source| CliError::Model { context: "the crack table".into(), source })
     };

@@ -13,7 +13,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use geardyn::dynamics::{simulate, DynamicsOptions, RunOptions, TorsionalModel};
 use geardyn::friction::FrictionModel;
 use geardyn::solver::{Context, EventSystem, Method, SolverOptions};
-use geardyn::{Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, WheelId};
+use geardyn::{Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, ToothForm, WheelId};
 
 /// The paper case with pinion tooth 0 reduced by `fraction`; `pe` for the potential-energy
 /// stiffness (else the square wave), Coulomb μ (0: none).
@@ -25,7 +25,7 @@ fn paper_model(fraction: f64, pe: bool, mu: f64) -> TorsionalModel {
         vec![]
     };
     let model = if pe {
-        StiffnessModel::PotentialEnergy { fillet_foundation: true }
+        StiffnessModel::PotentialEnergy { fillet_foundation: true, tooth_form: ToothForm::Classic }
     } else {
         StiffnessModel::Rectangular { k_single: 1.0, k_double: 1.6 }
     };

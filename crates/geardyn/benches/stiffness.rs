@@ -10,11 +10,11 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use geardyn::{Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, WheelId};
+use geardyn::{Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, ToothForm, WheelId};
 
 fn options() -> StiffnessOptions {
     StiffnessOptions {
-        model: StiffnessModel::PotentialEnergy { fillet_foundation: true },
+        model: StiffnessModel::PotentialEnergy { fillet_foundation: true, tooth_form: ToothForm::Classic },
         mean: None,
         faults: vec![Fault::RootCrack {
             wheel: WheelId::Pinion,

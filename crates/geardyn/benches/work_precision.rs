@@ -17,7 +17,7 @@ use std::time::Instant;
 use geardyn::dynamics::{simulate, DynamicsOptions, RunOptions, TorsionalModel};
 use geardyn::friction::FrictionModel;
 use geardyn::solver::{Method, SolverOptions, SolverStats};
-use geardyn::{Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, WheelId};
+use geardyn::{Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, ToothForm, WheelId};
 
 /// Simulated (and compared) duration, s.
 const DURATION: f64 = 0.2;
@@ -27,7 +27,7 @@ fn compare_case() -> TorsionalModel {
     let g = Geometry::new(&GearPair::seed_table1()).unwrap();
     let faults = vec![Fault::StiffnessReduction { wheel: WheelId::Pinion, tooth: 0, fraction: 0.35 }];
     let stiffness = StiffnessOptions {
-        model: StiffnessModel::PotentialEnergy { fillet_foundation: true },
+        model: StiffnessModel::PotentialEnergy { fillet_foundation: true, tooth_form: ToothForm::Classic },
         mean: Some(4.621106e8),
         faults,
     };

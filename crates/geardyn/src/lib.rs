@@ -24,7 +24,7 @@ pub mod stiffness;
 pub use error::{Error, Result};
 pub use faults::Fault;
 pub use geometry::{BasicRack, GearPair, Geometry, InertiaMethod, PathOfContact, Wheel, WheelId};
-pub use stiffness::{MeshStiffness, StiffnessModel, StiffnessOptions};
+pub use stiffness::{MeshStiffness, StiffnessModel, StiffnessOptions, ToothForm};
 
 impl GearPair {
     /// The pair of the seed paper's Table 1 (SPEC §0): m = 4 mm, z = 19/34, b = 20 mm,

@@ -42,7 +42,7 @@ fn seed(bore: f64) -> Geometry {
 }
 
 fn pe(fillet_foundation: bool, faults: Vec<Fault>, g: &Geometry) -> Result<MeshStiffness> {
-    let model = StiffnessModel::PotentialEnergy { fillet_foundation };
+    let model = StiffnessModel::PotentialEnergy { fillet_foundation, tooth_form: ToothForm::Classic };
     MeshStiffness::build(g, &StiffnessOptions { model, mean: None, faults })
 }
 

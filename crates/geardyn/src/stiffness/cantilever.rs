@@ -20,14 +20,24 @@
 //! circle lies outside the base circle (r_f > r_b, many teeth) the involute integral stops at the
 //! root circle instead (the "shortened integral").
 //!
+//! With the generated tooth form ([`crate::stiffness::tooth_form`]) the involute integral stops at
+//! the form circle instead and the trochoidal fillet continues the beam down to the root circle,
+//! integrated in its generating angle φ with the same beam integrals written in x (Ma et al. 2014,
+//! Eng. Fail. Anal. 44:179, eqs. 5–8; Chen & Shao 2011, Eng. Fail. Anal. 18:2149):
+//!   1/k_b = ∫ 12 [cos α1 (x_c − x) − h_c sin α1]² / (E b t³) dx,
+//!   1/k_s = ∫ 2.4 (1 + ν) cos² α1 / (E b t) dx,   1/k_a = ∫ sin² α1 / (E b t) dx,
+//! with dx = x′(φ) dφ along the fillet.
+//!
 //! Every section is described by its full thickness t(α): 2 h(α) when healthy, h(α) + h_q in the
 //! part a root crack weakens (see [`crate::stiffness::crack`]); the integrands below take t/rb.
 
 use std::f64::consts::PI;
 
+use crate::error::Result;
 use crate::geometry::{involute, Geometry, WheelId};
 use crate::quadrature::GaussLegendre;
 use crate::stiffness::crack::CrackedSection;
+use crate::stiffness::tooth_form::{GeneratedFillet, ToothForm};
 
 /// Half tooth angle on the base circle α2 = (π/2 + 2 x tan α0)/z + inv α0, rad (Tian 2004,
 /// eq. 3.1; the profile-shift term from ISO 21771 eq. 33).
@@ -154,8 +164,10 @@ pub struct ToothBeam {
     /// Parameter α at which the involute integral ends: α2 (base circle) when r_f ≤ r_b, else
     /// the α of the root circle, α2 − √((r_f/r_b)² − 1).
     pub involute_end: f64,
-    /// The straight segment below the base circle, when r_f < r_b.
+    /// The straight segment below the base circle, when r_f < r_b (classic form only).
     pub straight: Option<StraightSegment>,
+    /// The trochoidal fillet below the form circle (generated form only).
+    pub fillet: Option<GeneratedFillet>,
 }
 
 /// Gauss–Legendre nodes per sub-interval and sub-intervals of the involute integral; the
@@ -163,6 +175,28 @@ pub struct ToothBeam {
 pub const INVOLUTE_NODES: usize = 16;
 /// Sub-intervals of each smooth part of the involute integral.
 pub const INVOLUTE_PIECES: usize = 2;
+/// Sub-intervals of the fillet integral (16 nodes each); the convergence test shows doubling
+/// both changes a compliance by less than 1e-10.
+pub const FILLET_PIECES: usize = 4;
+
+/// Bending compliance density of a section of thickness t under the moment arm
+/// M/F = cos α1 (x_c − x) − h_c sin α1, d(1/k_b)/dx = 12 (M/F)² / (E b t³), 1/N
+/// (Euler–Bernoulli, I = b t³/12; Ma et al. 2014 eq. 5).
+pub fn section_bending_density(arm: f64, t: f64, e: f64, b: f64) -> f64 {
+    12.0 * arm * arm / (e * b * t.powi(3))
+}
+
+/// Shear compliance density of a section of thickness t, d(1/k_s)/dx = 1.2 cos² α1 / (G b t)
+/// = 2.4 (1 + ν) cos² α1 / (E b t), 1/N (shear coefficient 1.2; Ma et al. 2014 eq. 6).
+pub fn section_shear_density(alpha1: f64, t: f64, e: f64, nu: f64, b: f64) -> f64 {
+    2.4 * (1.0 + nu) * alpha1.cos().powi(2) / (e * b * t)
+}
+
+/// Axial compliance density of a section of thickness t, d(1/k_a)/dx = sin² α1 / (E b t), 1/N
+/// (Ma et al. 2014 eq. 7).
+pub fn section_axial_density(alpha1: f64, t: f64, e: f64, b: f64) -> f64 {
+    alpha1.sin().powi(2) / (e * b * t)
+}
 
 impl ToothBeam {
     /// The tooth of wheel `id` of a geometry.
@@ -191,15 +225,35 @@ impl ToothBeam {
             poisson_ratio: w.poisson_ratio,
             involute_end,
             straight,
+            fillet: None,
         }
+    }
+
+    /// The tooth of wheel `id` with the given tooth form: [`ToothBeam::new`] for
+    /// [`ToothForm::Classic`]; for [`ToothForm::Generated`] the involute from the form circle
+    /// and the trochoidal fillet down to the root circle (errors: see [`GeneratedFillet::new`]).
+    pub fn with_form(geometry: &Geometry, id: WheelId, form: ToothForm) -> Result<ToothBeam> {
+        let mut beam = ToothBeam::new(geometry, id);
+        if form == ToothForm::Generated {
+            let fillet = GeneratedFillet::new(geometry, id, beam.half_base_angle)?;
+            beam.involute_end = fillet.involute_start;
+            beam.straight = None;
+            beam.fillet = Some(fillet);
+        }
+        Ok(beam)
     }
 
     /// Half-thickness h_c where a root crack starts, m: the largest half-thickness of the
     /// cantilever, rb·α2 at α = 0 when the beam reaches it, else the involute's on the root
     /// circle (see [`crate::stiffness::crack`] for why the largest).
+    /// With the generated fillet, the larger of that and the fillet's root section r_f sin θ_f.
     pub fn crack_start_half_thickness(&self) -> f64 {
         let a = self.involute_end.min(0.0);
-        self.base_radius * involute_half_thickness_ratio(a, self.half_base_angle)
+        let involute = self.base_radius * involute_half_thickness_ratio(a, self.half_base_angle);
+        match &self.fillet {
+            Some(f) => involute.max(f.root_half_thickness()),
+            None => involute,
+        }
     }
 
     /// Contact point of a contact at roll `roll` = s_w/rb: (x_c, h_c, α1), m, m, rad.
@@ -235,9 +289,70 @@ impl ToothBeam {
                     .add(self.involute_part(b, hi, alpha1, None, rule))
             }
         };
-        match self.straight {
-            Some(seg) => involute.add(self.straight_part(&seg, x_c, h_c, alpha1, crack)),
-            None => involute,
+        let below = match (&self.straight, &self.fillet) {
+            (Some(seg), _) => self.straight_part(seg, x_c, h_c, alpha1, crack),
+            (None, Some(f)) => self.fillet_part(f, (x_c, h_c, alpha1), crack, rule),
+            (None, None) => ToothCompliance::default(),
+        };
+        involute.add(below)
+    }
+
+    /// The generated fillet's compliances: the beam integrals in x along the fillet, in its
+    /// generating angle φ (dx = x′(φ) dφ), from the root circle to the involute; a crack weakens
+    /// the fillet sections between the root and `crack.fillet_cracked_to`.
+    fn fillet_part(
+        &self,
+        fillet: &GeneratedFillet,
+        contact: (f64, f64, f64),
+        crack: Option<&CrackedSection>,
+        rule: &GaussLegendre,
+    ) -> ToothCompliance {
+        let (lo, hi) = (fillet.root_angle, fillet.top_angle);
+        match crack {
+            None => self.fillet_piece(fillet, lo, hi, contact, None, rule),
+            Some(c) => {
+                let split = c.fillet_cracked_to.clamp(lo, hi);
+                self.fillet_piece(fillet, lo, split, contact, Some(c.half_height), rule)
+                    .add(self.fillet_piece(fillet, split, hi, contact, None, rule))
+            }
+        }
+    }
+
+    /// ∫ over φ ∈ [a, b] of the three section densities times x′(φ); `cracked` = Some(h_q) uses
+    /// t = h + h_q, else t = 2h.
+    fn fillet_piece(
+        &self,
+        fillet: &GeneratedFillet,
+        a: f64,
+        b: f64,
+        (x_c, h_c, alpha1): (f64, f64, f64),
+        cracked: Option<f64>,
+        rule: &GaussLegendre,
+    ) -> ToothCompliance {
+        if !(b > a) {
+            return ToothCompliance::default();
+        }
+        let (e, nu, w) = (self.youngs_modulus, self.poisson_ratio, self.face_width);
+        let (c1, s1) = (alpha1.cos(), alpha1.sin());
+        let section = |phi: f64| {
+            let (x, h) = fillet.point(phi);
+            let t = cracked.map_or(2.0 * h, |h_q| h + h_q);
+            (x, t, fillet.round.fillet_tangent(phi).0)
+        };
+        let pieces = FILLET_PIECES;
+        ToothCompliance {
+            bending: rule.integrate_composite(a, b, pieces, |phi| {
+                let (x, t, dx) = section(phi);
+                section_bending_density(c1 * (x_c - x) - s1 * h_c, t, e, w) * dx
+            }),
+            shear: rule.integrate_composite(a, b, pieces, |phi| {
+                let (_, t, dx) = section(phi);
+                section_shear_density(alpha1, t, e, nu, w) * dx
+            }),
+            axial: rule.integrate_composite(a, b, pieces, |phi| {
+                let (_, t, dx) = section(phi);
+                section_axial_density(alpha1, t, e, w) * dx
+            }),
         }
     }
 

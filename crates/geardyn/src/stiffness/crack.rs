@@ -58,6 +58,9 @@ pub struct CrackedSection {
     pub half_height: f64,
     /// α interval [from, to] of cracked involute sections (empty when from ≥ to).
     pub cracked: (f64, f64),
+    /// Generated form: fillet sections from the root (generating angle φ_root) up to this φ are
+    /// cracked (= φ_root: none; unused without a generated fillet).
+    pub fillet_cracked_to: f64,
 }
 
 impl CrackedSection {
@@ -82,7 +85,11 @@ impl CrackedSection {
                 max_mm: max_crack_depth(h_c, angle) * 1e3,
             });
         }
-        Ok(CrackedSection { half_height: h_q, cracked: cracked_interval(beam, h_q) })
+        Ok(CrackedSection {
+            half_height: h_q,
+            cracked: cracked_interval(beam, h_q),
+            fillet_cracked_to: fillet_cracked_to(beam, h_q),
+        })
     }
 }
 
@@ -103,6 +110,30 @@ fn cracked_interval(beam: &ToothBeam, h_q: f64) -> (f64, f64) {
     // Falling branch (only when the beam reaches past α = 0): the last α with excess > 0.
     let hi = if end <= 0.0 || excess(end) > 0.0 { end } else { bisect(end, 0.0, |a| excess(a) > 0.0) };
     (lo, hi)
+}
+
+/// The generating angle up to which the generated fillet's half-thickness exceeds h_q: the fillet
+/// is widest at the root (φ_root) and narrows going up, so the cracked part is [φ_root, φ_q] with
+/// φ_q the first φ (scan of 64 steps, then bisection) where h(φ) ≤ h_q, or the whole fillet.
+/// (Where an undercut notch makes h dip and rise again, the sections above the first crossing
+/// are taken healthy.)
+fn fillet_cracked_to(beam: &ToothBeam, h_q: f64) -> f64 {
+    let Some(f) = &beam.fillet else { return 0.0 };
+    let (lo, hi) = (f.root_angle, f.top_angle);
+    let inside = |phi: f64| f.point(phi).1 > h_q;
+    if !inside(lo) {
+        return lo;
+    }
+    const SCAN: usize = 64;
+    for i in 1..=SCAN {
+        let phi = lo + (hi - lo) * i as f64 / SCAN as f64;
+        if !inside(phi) {
+            let prev = lo + (hi - lo) * (i - 1) as f64 / SCAN as f64;
+            // bisect's `inside` side is its second end: here the cracked side is the lower one.
+            return bisect(phi, prev, inside);
+        }
+    }
+    hi
 }
 
 /// Bisection for the boundary between `a` (where `inside` is false) and `b` (where it is true);

@@ -20,6 +20,7 @@ pub mod hertz;
 pub mod iso6336;
 pub mod potential_energy;
 pub mod table;
+pub mod tooth_form;
 
 use crate::error::{require_positive, Error, Result};
 use crate::faults::{validate_faults, Fault};
@@ -29,6 +30,7 @@ pub use curve::PairCurve;
 pub use iso6336::Iso6336;
 pub use potential_energy::PotentialEnergyModel;
 pub use table::{StiffnessTable, TableAbscissa};
+pub use tooth_form::ToothForm;
 
 /// Grid points per contact zone of a tabulated pair curve.
 pub const NODES_PER_ZONE: usize = 257;
@@ -53,6 +55,9 @@ pub enum StiffnessModel {
         /// Include the fillet-foundation compliance (Sainsot et al. 2004); false gives the
         /// seed's four-spring Eq. 7 model.
         fillet_foundation: bool,
+        /// The tooth outline integrated: generated (rack-cut, trochoidal fillet) or the seed's
+        /// classic one (`[stiffness] tooth_form`).
+        tooth_form: ToothForm,
     },
     /// ISO 6336-1 method B stiffness.
     Iso6336 {
@@ -173,8 +178,8 @@ impl MeshStiffness {
         let kin = MeshKinematics::new(geometry);
         let name = options.model.name();
         let mut mesh = match &options.model {
-            StiffnessModel::PotentialEnergy { fillet_foundation } => {
-                let model = PotentialEnergyModel::new(geometry, *fillet_foundation);
+            StiffnessModel::PotentialEnergy { fillet_foundation, tooth_form } => {
+                let model = PotentialEnergyModel::with_form(geometry, *fillet_foundation, *tooth_form)?;
                 let set = potential_energy::cracked_curves(&model, geometry, &options.faults)?;
                 let mut mesh = MeshStiffness::from_curves(kin, set.curves, set.gear_variants, geometry, name);
                 for (wheel, tooth, variant) in set.assignments {

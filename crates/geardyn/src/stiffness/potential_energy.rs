@@ -21,6 +21,7 @@ use crate::stiffness::crack::CrackedSection;
 use crate::stiffness::curve::PairCurve;
 use crate::stiffness::fillet::FilletFoundation;
 use crate::stiffness::hertz::hertz_stiffness;
+use crate::stiffness::tooth_form::ToothForm;
 use crate::stiffness::NODES_PER_ZONE;
 
 /// Every compliance of a pair at one contact position, m/N.
@@ -56,8 +57,24 @@ pub struct PotentialEnergyModel {
 }
 
 impl PotentialEnergyModel {
-    /// The model of a geometry.
+    /// The model of a geometry with the classic tooth form ([`ToothForm::Classic`], the seed's).
     pub fn new(g: &Geometry, fillet_foundation: bool) -> PotentialEnergyModel {
+        let beams = [ToothBeam::new(g, WheelId::Pinion), ToothBeam::new(g, WheelId::Gear)];
+        Self::from_beams(g, fillet_foundation, beams)
+    }
+
+    /// The model of a geometry with the given tooth form; errors when the generated form cannot
+    /// be cut (see [`crate::stiffness::tooth_form::RackRound::new`]).
+    pub fn with_form(g: &Geometry, fillet_foundation: bool, form: ToothForm) -> Result<PotentialEnergyModel> {
+        let beams = [ToothBeam::with_form(g, WheelId::Pinion, form)?, ToothBeam::with_form(g, WheelId::Gear, form)?];
+        Ok(Self::from_beams(g, fillet_foundation, beams))
+    }
+
+    /// The model of a geometry with the given teeth. The fillet foundation's θ_f, S_f and u_f
+    /// are those of the generated root in both forms: θ_f is the polar angle at which the rack's
+    /// tip round meets the root circle ([`crate::stiffness::fillet::root_half_angle`], equal to
+    /// the generated fillet's φ_root), u_f is measured from the root circle.
+    fn from_beams(g: &Geometry, fillet_foundation: bool, beams: [ToothBeam; 2]) -> PotentialEnergyModel {
         let (p, w) = (&g.pair.pinion, &g.pair.gear);
         let hertz = hertz_stiffness(
             p.youngs_modulus,
@@ -66,7 +83,6 @@ impl PotentialEnergyModel {
             w.poisson_ratio,
             p.face_width.min(w.face_width),
         );
-        let beams = [ToothBeam::new(g, WheelId::Pinion), ToothBeam::new(g, WheelId::Gear)];
         let fillets = fillet_foundation.then(|| {
             [WheelId::Pinion, WheelId::Gear].map(|id| {
                 let wheel = g.pair.wheel(id);
