@@ -90,7 +90,10 @@ impl Case {
                 }
             },
             M::Rectangular => self.rectangular(geometry)?,
-            M::PotentialEnergy => StiffnessModel::PotentialEnergy { fillet_foundation: s.fillet_foundation, tooth_form: geardyn::ToothForm::Classic },
+            M::PotentialEnergy => StiffnessModel::PotentialEnergy {
+                fillet_foundation: s.fillet_foundation,
+                tooth_form: geardyn::ToothForm::Classic,
+            },
             M::Iso6336 => StiffnessModel::Iso6336 { shape: iso_shape(s.shape.as_deref())? },
             M::Table => {
                 let file = s.file.as_deref().ok_or_else(|| {
@@ -116,7 +119,10 @@ impl Case {
             }),
             (None, None, Some(_)) => {
                 let options = StiffnessOptions {
-                    model: StiffnessModel::PotentialEnergy { fillet_foundation: s.fillet_foundation, tooth_form: geardyn::ToothForm::Classic },
+                    model: StiffnessModel::PotentialEnergy {
+                        fillet_foundation: s.fillet_foundation,
+                        tooth_form: geardyn::ToothForm::Classic,
+                    },
                     mean: None,
                     faults: vec![],
                 };

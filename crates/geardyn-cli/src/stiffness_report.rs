@@ -228,7 +228,10 @@ impl StiffnessReport {
 /// None (with the reason as a warning) if the tooth geometry defeats the model.
 fn pe_reference(geometry: &Geometry) -> (Option<PeReport>, Vec<String>) {
     let options = StiffnessOptions {
-        model: StiffnessModel::PotentialEnergy { fillet_foundation: true, tooth_form: geardyn::ToothForm::Classic },
+        model: StiffnessModel::PotentialEnergy {
+            fillet_foundation: true,
+            tooth_form: geardyn::ToothForm::Classic,
+        },
         mean: None,
         faults: vec![],
     };
@@ -286,7 +289,8 @@ pub fn crack_table(
     angle: f64,
 ) -> CliResult<CrackTable> {
     let build = |faults: Vec<Fault>| {
-        let model = StiffnessModel::PotentialEnergy { fillet_foundation, tooth_form: geardyn::ToothForm::Classic };
+        let model =
+            StiffnessModel::PotentialEnergy { fillet_foundation, tooth_form: geardyn::ToothForm::Classic };
         MeshStiffness::build(geometry, &StiffnessOptions { model, mean: None, faults })
             .map_err(|source| CliError::Model { context: "the crack table".into(), source })
     };

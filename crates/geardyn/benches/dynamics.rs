@@ -13,7 +13,9 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use geardyn::dynamics::{simulate, DynamicsOptions, RunOptions, TorsionalModel};
 use geardyn::friction::FrictionModel;
 use geardyn::solver::{Context, EventSystem, Method, SolverOptions};
-use geardyn::{Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, ToothForm, WheelId};
+use geardyn::{
+    Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, ToothForm, WheelId,
+};
 
 /// The paper case with pinion tooth 0 reduced by `fraction`; `pe` for the potential-energy
 /// stiffness (else the square wave), Coulomb μ (0: none).

@@ -17,7 +17,9 @@ use std::time::Instant;
 use geardyn::dynamics::{simulate, DynamicsOptions, RunOptions, TorsionalModel};
 use geardyn::friction::FrictionModel;
 use geardyn::solver::{Method, SolverOptions, SolverStats};
-use geardyn::{Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, ToothForm, WheelId};
+use geardyn::{
+    Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, ToothForm, WheelId,
+};
 
 /// Simulated (and compared) duration, s.
 const DURATION: f64 = 0.2;

@@ -66,7 +66,8 @@ impl PotentialEnergyModel {
     /// The model of a geometry with the given tooth form; errors when the generated form cannot
     /// be cut (see [`crate::stiffness::tooth_form::RackRound::new`]).
     pub fn with_form(g: &Geometry, fillet_foundation: bool, form: ToothForm) -> Result<PotentialEnergyModel> {
-        let beams = [ToothBeam::with_form(g, WheelId::Pinion, form)?, ToothBeam::with_form(g, WheelId::Gear, form)?];
+        let beams =
+            [ToothBeam::with_form(g, WheelId::Pinion, form)?, ToothBeam::with_form(g, WheelId::Gear, form)?];
         Ok(Self::from_beams(g, fillet_foundation, beams))
     }
 

@@ -97,7 +97,8 @@ impl RackRound {
             return Err(Error::InvalidParameter {
                 name: "profile shift",
                 value: shift,
-                rule: "the generated tooth form needs x < hf* − ρf* (the rack's tip round must cut below the \
+                rule:
+                    "the generated tooth form needs x < hf* − ρf* (the rack's tip round must cut below the \
                        rolling line); lower the profile shift or use tooth_form = \"classic\"",
             });
         }
@@ -109,7 +110,13 @@ impl RackRound {
                        tooth_form = \"classic\"",
             });
         }
-        Ok(RackRound { pitch_radius: m * f64::from(teeth) / 2.0, centre_u, centre_v, radius: rho, pressure_angle: alpha })
+        Ok(RackRound {
+            pitch_radius: m * f64::from(teeth) / 2.0,
+            centre_u,
+            centre_v,
+            radius: rho,
+            pressure_angle: alpha,
+        })
     }
 
     /// Generating angle at which the round's lowest point cuts the root circle, φ_root = u_c / r,
@@ -192,7 +199,12 @@ impl GeneratedFillet {
 
     /// The fillet a round cuts into a wheel of base radius rb and half base angle α2 (`teeth`
     /// only names the wheel in the error of an extreme undercut).
-    pub fn from_round(round: RackRound, rb: f64, half_base_angle: f64, teeth: u32) -> Result<GeneratedFillet> {
+    pub fn from_round(
+        round: RackRound,
+        rb: f64,
+        half_base_angle: f64,
+        teeth: u32,
+    ) -> Result<GeneratedFillet> {
         let (root_angle, tangency) = (round.root_angle(), round.flank_tangency_angle());
         let l_form = round.form_roll_length();
         let (top_angle, form_radius, undercut) = if l_form > 0.0 {
@@ -248,4 +260,63 @@ fn undercut_crossing(round: &RackRound, rb: f64, a2: f64, lo: f64, hi: f64) -> O
         }
     }
     Some(0.5 * (a + b))
+}
+
+/// The generated tooth of one wheel drawn for a plot: the loaded (right) flank in the plane of the
+/// wheel, x across the tooth centre line and y along it from the wheel centre, both m (mirror
+/// x → −x for the other flank).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ToothOutline {
+    /// Involute from the form circle (first point) to the tip circle (last).
+    pub involute: Vec<(f64, f64)>,
+    /// Trochoidal fillet from the root circle (first point) to the form circle (last).
+    pub fillet: Vec<(f64, f64)>,
+    /// Root-circle arc from the middle of the tooth space to the fillet's root end.
+    pub root: Vec<(f64, f64)>,
+    /// The crack, when there is one: from its start at the fillet's root end (the widest
+    /// section, [`crate::stiffness::crack`]) to its tip, drawn towards the centre line and the
+    /// rim at the angle ν to the centre line.
+    pub crack: Option<[(f64, f64); 2]>,
+    /// Form radius (where the involute begins), m.
+    pub form_radius: f64,
+    /// Whether the fillet undercuts the involute.
+    pub undercut: bool,
+}
+
+/// The outline of the generated tooth of wheel `id` with `points` points per curve (≥ 2) and an
+/// optional root crack (depth q in m, angle ν to the centre line in rad).
+pub fn tooth_outline(
+    geometry: &Geometry,
+    id: WheelId,
+    points: usize,
+    crack: Option<(f64, f64)>,
+) -> Result<ToothOutline> {
+    let i = id.index();
+    let w = geometry.pair.wheel(id);
+    let (rb, ra, rf) = (geometry.base_radius[i], geometry.tip_radius[i], geometry.root_radius[i]);
+    let a2 =
+        crate::stiffness::cantilever::half_base_angle(w.teeth, w.profile_shift, geometry.pair.pressure_angle);
+    let f = GeneratedFillet::new(geometry, id, a2)?;
+    let n = points.max(2);
+    let lerp = |a: f64, b: f64, k: usize| a + (b - a) * k as f64 / (n - 1) as f64;
+    let polar = |r: f64, psi: f64| (r * psi.sin(), r * psi.cos());
+    let involute = (0..n)
+        .map(|k| {
+            let r = lerp(f.form_radius, ra, k);
+            polar(r, involute_polar_angle(r, rb, a2))
+        })
+        .collect();
+    let fillet = (0..n)
+        .map(|k| {
+            let (x, h) = f.point(lerp(f.root_angle, f.top_angle, k));
+            (h, x)
+        })
+        .collect();
+    let space_middle = PI / f64::from(w.teeth);
+    let root = (0..n).map(|k| polar(rf, lerp(space_middle, f.root_angle, k))).collect();
+    let crack = crack.map(|(q, nu)| {
+        let (x, h) = f.point(f.root_angle);
+        [(h, x), (h - q * nu.sin(), x - q * nu.cos())]
+    });
+    Ok(ToothOutline { involute, fillet, root, crack, form_radius: f.form_radius, undercut: f.undercut })
 }

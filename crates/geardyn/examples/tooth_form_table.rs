@@ -1,0 +1,195 @@
+//! Classic vs generated tooth form (issue 17): writes docs/tooth-form.md and docs/tooth-form.csv.
+//!
+//! Run from the workspace root: `cargo run --release -p geardyn --example tooth_form_table`.
+//!
+//! Pairs: equal pinion and gear (z/z, ratio 1) for z = 17…100, module 2 mm, α = 20°, ISO 53 rack
+//! (ha* 1, hf* 1.25, ρf* 0.38), no profile shift, b = 20 mm, steel E = 210 GPa, ν = 0.3, solid
+//! blanks (the fillet foundation's solid-blank default, stated in its warnings). Mesh stiffness
+//! sampled at 4000 pinion angles over one mesh period (mean: the exact period mean).
+
+use std::fmt::Write as _;
+
+use geardyn::stiffness::cantilever::ToothBeam;
+use geardyn::stiffness::crack::max_crack_depth;
+use geardyn::*;
+
+/// (z1, z2, module mm, bores mm, [mean, max, min] N/m).
+type RossRow = (u32, u32, f64, [f64; 2], [f64; 3]);
+
+/// ROSS 2.3.0 (PyPI ross-rotordynamics) mean, max, min mesh stiffness, N/m, of the pairs of
+/// tests/tooth_form_reference.rs (z1, z2, module mm, bores mm; E 206 GPa).
+const ROSS: [RossRow; 4] = [
+    (19, 34, 4.0, [30.0, 50.0], [389068716.3, 471827555.1, 265281612.0]),
+    (25, 25, 3.0, [30.0, 30.0], [401888842.1, 486825128.7, 276884989.6]),
+    (40, 60, 2.0, [30.0, 50.0], [424197002.9, 484564006.7, 269358647.5]),
+    (62, 62, 2.0, [35.0, 35.0], [373654756.7, 419569439.0, 229323471.1]),
+];
+
+fn pair(z1: u32, z2: u32, module: f64) -> GearPair {
+    let mut p = GearPair::seed_table1();
+    p.module = module;
+    p.pressure_angle = 20f64.to_radians();
+    p.rack = BasicRack::default();
+    for (w, z) in [(&mut p.pinion, z1), (&mut p.gear, z2)] {
+        w.teeth = z;
+        w.profile_shift = 0.0;
+        w.face_width = 0.02;
+        w.youngs_modulus = 210e9;
+        w.poisson_ratio = 0.3;
+        w.bore_diameter = 0.0;
+    }
+    p
+}
+
+fn mesh(g: &Geometry, form: ToothForm, foundation: bool, faults: Vec<Fault>) -> Result<MeshStiffness> {
+    let model = StiffnessModel::PotentialEnergy { fillet_foundation: foundation, tooth_form: form };
+    MeshStiffness::build(g, &StiffnessOptions { model, mean: None, faults })
+}
+
+/// [mean, max, min] of the healthy mesh stiffness over one mesh period, N/m.
+fn stats(m: &MeshStiffness) -> [f64; 3] {
+    let phi = m.kinematics.angular_pitch;
+    let k: Vec<f64> = (0..4000).map(|i| m.mesh_stiffness((i as f64 + 0.5) / 4000.0 * phi)).collect();
+    [m.healthy_mean(), k.iter().copied().fold(f64::MIN, f64::max), k.iter().copied().fold(f64::MAX, f64::min)]
+}
+
+fn pct(a: f64, b: f64) -> f64 {
+    100.0 * (a / b - 1.0)
+}
+
+fn main() -> Result<()> {
+    let mut md = String::new();
+    let mut csv = String::from(
+        "z,root_over_base,undercut,form_radius_mm,classic_mean,classic_max,classic_min,generated_mean,generated_max,\
+         generated_min,delta_mean_pct,delta_max_pct,delta_min_pct,classic_mean_no_foundation,\
+         generated_mean_no_foundation,delta_mean_no_foundation_pct\n",
+    );
+    md.push_str(include_str!("tooth_form_intro.md"));
+    md.push_str(
+        "\n## Classic vs generated over z = 17…100\n\nEqual pinion and gear (z/z), m = 2 mm, α = 20°, ISO 53 rack \
+         (ha* 1, hf* 1.25, ρf* 0.38), x = 0, b = 20 mm, E = 210 GPa, ν = 0.3, solid blanks. Mesh stiffness in \
+         1e8 N/m with the fillet foundation; Δ = generated/classic − 1. Last columns: the mean without the \
+         fillet foundation (the seed's four springs). Written by `cargo run --release -p geardyn --example \
+         tooth_form_table`.\n\n| z | r_f/r_b | undercut | classic mean | max | min | generated mean | max | min | Δ mean | \
+         Δ max | Δ min | Δ mean, no foundation |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for z in (17..=100).filter(|z| *z <= 30 || z % 5 == 0) {
+        let g = Geometry::new(&pair(z, z, 2e-3))?;
+        let beam = ToothBeam::with_form(&g, WheelId::Pinion, ToothForm::Generated)?;
+        let f = beam.fillet.expect("generated");
+        let c = stats(&mesh(&g, ToothForm::Classic, true, vec![])?);
+        let n = stats(&mesh(&g, ToothForm::Generated, true, vec![])?);
+        let c0 = mesh(&g, ToothForm::Classic, false, vec![])?.healthy_mean();
+        let n0 = mesh(&g, ToothForm::Generated, false, vec![])?.healthy_mean();
+        let ratio = g.root_radius[0] / g.base_radius[0];
+        let d = [0, 1, 2].map(|i| pct(n[i], c[i]));
+        writeln!(
+            csv,
+            "{z},{ratio:.5},{},{:.4},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.3},{:.3},{:.3},{c0:.6e},{n0:.6e},{:.3}",
+            f.undercut,
+            f.form_radius * 1e3,
+            c[0], c[1], c[2], n[0], n[1], n[2], d[0], d[1], d[2], pct(n0, c0)
+        )
+        .unwrap();
+        writeln!(
+            md,
+            "| {z} | {ratio:.3} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % |",
+            if f.undercut { "yes" } else { "no" },
+            c[0] / 1e8, c[1] / 1e8, c[2] / 1e8, n[0] / 1e8, n[1] / 1e8, n[2] / 1e8, d[0], d[1], d[2], pct(n0, c0)
+        )
+        .unwrap();
+    }
+    ross_section(&mut md)?;
+    crack_section(&mut md)?;
+    std::fs::create_dir_all("docs").expect("docs/");
+    std::fs::write("docs/tooth-form.md", md).expect("write docs/tooth-form.md");
+    std::fs::write("docs/tooth-form.csv", csv).expect("write docs/tooth-form.csv");
+    println!("wrote docs/tooth-form.md and docs/tooth-form.csv");
+    Ok(())
+}
+
+/// Our full model (true path of contact, our u_f and θ_f) against ROSS's numbers.
+fn ross_section(md: &mut String) -> Result<()> {
+    md.push_str(
+        "\n## Against ROSS\n\nROSS 2.3.0 (`pip install ross-rotordynamics`), `Mesh(GearElementTVMS, GearElementTVMS)`, \
+         E = 206 GPa, ν = 0.3, b = 20 mm, α = 20°, ha* 1, c* 0.25, ρ* = 0.25/(1 − sin α), fillet foundation \
+         always on. `tests/tooth_form_reference.rs` evaluates our generated tooth with ROSS's contact \
+         kinematics, u_f and θ_f and reproduces every mean, max and min to better than 0.01 % (tolerance \
+         1.5 %); our tooth compliances alone agree with ROSS's to 1e-12. The table shows our *own* model \
+         (true path of contact from the gear tip's reach to the pinion tip; u_f to the load line's crossing; \
+         θ_f the polar angle of the fillet's root end) in 1e8 N/m:\n\n| pair | r_f < r_b? | ROSS mean / max / min | \
+         generated mean / max / min | classic mean / max / min | Δ gen. mean | Δ cl. mean |\n|---|---|---|---|---|---|---|\n",
+    );
+    for (z1, z2, m, bores, ross) in ROSS {
+        let mut p = pair(z1, z2, m * 1e-3);
+        p.rack.tip_radius_coef = 0.25 / (1.0 - p.pressure_angle.sin());
+        for (w, b) in [(&mut p.pinion, bores[0]), (&mut p.gear, bores[1])] {
+            w.youngs_modulus = 206e9;
+            w.bore_diameter = b * 1e-3;
+        }
+        let g = Geometry::new(&p)?;
+        let n = stats(&mesh(&g, ToothForm::Generated, true, vec![])?);
+        let c = stats(&mesh(&g, ToothForm::Classic, true, vec![])?);
+        let below = [0, 1].map(|i| if g.root_radius[i] < g.base_radius[i] { "yes" } else { "no" });
+        let f = |k: [f64; 3]| format!("{:.3} / {:.3} / {:.3}", k[0] / 1e8, k[1] / 1e8, k[2] / 1e8);
+        writeln!(
+            md,
+            "| {z1}/{z2} m{m} | {}/{} | {} | {} | {} | {:+.1} % | {:+.1} % |",
+            below[0],
+            below[1],
+            f(ross),
+            f(n),
+            f(c),
+            pct(n[0], ross[0]),
+            pct(c[0], ross[0])
+        )
+        .unwrap();
+    }
+    md.push_str(include_str!("tooth_form_ross_notes.md"));
+    Ok(())
+}
+
+/// Crack depth → stiffness reduction on the seed pair, both forms.
+fn crack_section(md: &mut String) -> Result<()> {
+    let g = Geometry::new(&GearPair::seed_table1())?;
+    let angle = 45f64.to_radians();
+    md.push_str(
+        &"\n## Root crack, both forms\n\nThe seed pair (`GearPair::seed_table1`: {}/{}, m = {} mm, solid blanks), crack \
+         on pinion tooth 0 at ν = 45°, fillet foundation on. Largest reduction of the mesh stiffness while the tooth is in contact, and at the \
+         middle of its single-contact zone (the CLI's crack table definition). The crack starts at the widest \
+         section: the straight segment's root (classic) or the fillet's root end r_f sin θ_f (generated).\n\n\
+         | depth mm | classic max red. | classic single-contact | generated max red. | generated single-contact |\n\
+         |---|---|---|---|---|\n"
+            .replacen("{}", &g.teeth(WheelId::Pinion).to_string(), 1)
+            .replacen("{}", &g.teeth(WheelId::Gear).to_string(), 1)
+            .replacen("{}", &(g.pair.module * 1e3).to_string(), 1),
+    );
+    let forms = [ToothForm::Classic, ToothForm::Generated];
+    let healthy = [mesh(&g, forms[0], true, vec![])?, mesh(&g, forms[1], true, vec![])?];
+    let limit = |f: ToothForm| -> Result<f64> {
+        let b = ToothBeam::with_form(&g, WheelId::Pinion, f)?;
+        Ok(max_crack_depth(b.crack_start_half_thickness(), angle))
+    };
+    let limits = [limit(forms[0])?, limit(forms[1])?];
+    let phi = 2.0 * std::f64::consts::PI / f64::from(g.teeth(WheelId::Pinion));
+    let single_mid = 0.5 * g.contact_ratio * phi;
+    for depth_mm in [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5] {
+        let mut cells = Vec::new();
+        for i in 0..2 {
+            let (h, limit) = (&healthy[i], limits[i]);
+            if depth_mm * 1e-3 >= limit {
+                cells.push(format!("— (limit {:.2} mm)", limit * 1e3));
+                cells.push("—".into());
+                continue;
+            }
+            let crack = Fault::RootCrack { wheel: WheelId::Pinion, tooth: 0, depth: depth_mm * 1e-3, angle };
+            let c = mesh(&g, forms[i], true, vec![crack])?;
+            let red = |t: f64| 1.0 - c.mesh_stiffness(t) / h.mesh_stiffness(t);
+            let max = (0..4000).map(|k| red(k as f64 / 4000.0 * g.contact_ratio * phi)).fold(0.0, f64::max);
+            cells.push(format!("{:.1} %", 100.0 * max));
+            cells.push(format!("{:.1} %", 100.0 * red(single_mid)));
+        }
+        writeln!(md, "| {depth_mm} | {} |", cells.join(" | ")).unwrap();
+    }
+    Ok(())
+}
