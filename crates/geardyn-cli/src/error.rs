@@ -49,30 +49,38 @@ pub enum CliError {
         source: geardyn::Error,
     },
 
+    /// Some cases of a sweep failed (their rows are written); exit code 1.
+    #[error("{0}")]
+    CasesFailed(String),
+
     /// Anything else that stops a command (a named example that does not exist, …).
     #[error("{0}")]
     Usage(String),
 }
 
-/// A case-file key whose value breaks a rule.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("`{key} = {value}`: {rule}; {fix}")]
-pub struct InvalidKey {
-    /// Key path, e.g. `pinion.teeth`.
-    pub key: String,
-    /// The value as the user wrote it (or `(missing)`).
-    pub value: String,
-    /// The rule it breaks.
-    pub rule: String,
-    /// What to do.
-    pub fix: String,
+pub use geardyn_case::InvalidKey;
+
+impl From<geardyn_case::CaseError> for CliError {
+    /// The case model's errors keep their messages; only the exit code is the CLI's.
+    fn from(e: geardyn_case::CaseError) -> Self {
+        use geardyn_case::CaseError as E;
+        match e {
+            E::Io { action, path, source } => CliError::Io { action, path, source },
+            E::Parse { path, message } => CliError::Parse { path, message },
+            E::Override { arg, message } => CliError::Override { arg, message },
+            E::Invalid(k) => CliError::Invalid(k),
+            E::Model { context, source } => CliError::Model { context, source },
+            E::Usage(message) => CliError::Usage(message),
+        }
+    }
 }
 
 impl CliError {
-    /// Process exit code: 2 for bad input (case, key, override, usage), 1 for I/O failures.
+    /// Process exit code: 2 for bad input (case, key, override, usage), 1 for I/O failures and
+    /// for sweeps with failed cases.
     pub fn exit_code(&self) -> i32 {
         match self {
-            CliError::Io { .. } => 1,
+            CliError::Io { .. } | CliError::CasesFailed(_) => 1,
             _ => 2,
         }
     }
