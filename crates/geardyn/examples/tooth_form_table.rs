@@ -121,13 +121,7 @@ fn ross_section(md: &mut String) -> Result<()> {
          generated mean / max / min | classic mean / max / min | Δ gen. mean | Δ cl. mean |\n|---|---|---|---|---|---|---|\n",
     );
     for (z1, z2, m, bores, ross) in ROSS {
-        let mut p = pair(z1, z2, m * 1e-3);
-        p.rack.tip_radius_coef = 0.25 / (1.0 - p.pressure_angle.sin());
-        for (w, b) in [(&mut p.pinion, bores[0]), (&mut p.gear, bores[1])] {
-            w.youngs_modulus = 206e9;
-            w.bore_diameter = b * 1e-3;
-        }
-        let g = Geometry::new(&p)?;
+        let g = ross_geometry(z1, z2, m, bores)?;
         let n = stats(&mesh(&g, ToothForm::Generated, true, vec![])?);
         let c = stats(&mesh(&g, ToothForm::Classic, true, vec![])?);
         let below = [0, 1].map(|i| if g.root_radius[i] < g.base_radius[i] { "yes" } else { "no" });
@@ -146,6 +140,84 @@ fn ross_section(md: &mut String) -> Result<()> {
         .unwrap();
     }
     md.push_str(include_str!("tooth_form_ross_notes.md"));
+    decomposition(md)
+}
+
+/// ROSS's pair with E = 206 GPa and its ρ* = c*/(1 − sin α).
+fn ross_geometry(z1: u32, z2: u32, m: f64, bores: [f64; 2]) -> Result<Geometry> {
+    let mut p = pair(z1, z2, m * 1e-3);
+    p.rack.tip_radius_coef = 0.25 / (1.0 - p.pressure_angle.sin());
+    for (w, b) in [(&mut p.pinion, bores[0]), (&mut p.gear, bores[1])] {
+        w.youngs_modulus = 206e9;
+        w.bore_diameter = b * 1e-3;
+    }
+    Geometry::new(&p)
+}
+
+/// Mean mesh stiffness of the generated form on the true path of contact with Sainsot's u_f and
+/// θ_f taken ours or ROSS's (u_f = x_c − r_f; θ_f with ha* for hf*), N/m.
+fn mean_with_choices(g: &Geometry, ross_uf: bool, ross_theta: bool) -> Result<f64> {
+    use geardyn::quadrature::GaussLegendre;
+    use geardyn::stiffness::cantilever::INVOLUTE_NODES;
+    use geardyn::stiffness::fillet::{fillet_compliance, sainsot_coefficient};
+    let model = geardyn::stiffness::PotentialEnergyModel::with_form(g, true, ToothForm::Generated)?;
+    let fl = model.fillets.as_ref().expect("fillet foundation on");
+    let rule = GaussLegendre::new(INVOLUTE_NODES);
+    let (a, rack) = (g.pair.pressure_angle, g.pair.rack);
+    let tooth = |i: usize, roll: f64| {
+        let beam = &model.beams[i];
+        let (x_c, h_c, a1) = beam.contact_point(roll);
+        let z = f64::from(g.teeth(if i == 0 { WheelId::Pinion } else { WheelId::Gear }));
+        let theta = if ross_theta {
+            (std::f64::consts::FRAC_PI_2
+                + 2.0 * a.tan() * (rack.addendum_coef - rack.tip_radius_coef)
+                + 2.0 * rack.tip_radius_coef / a.cos())
+                / z
+        } else {
+            fl[i].root_half_angle
+        };
+        let coef = [0, 1, 2, 3].map(|k| sainsot_coefficient(k, fl[i].h_fi, theta));
+        let u_f = x_c - if ross_uf { 0.0 } else { h_c * a1.tan() } - fl[i].root_radius;
+        let s_f = 2.0 * fl[i].root_radius * theta;
+        beam.compliance(roll, None, &rule).total()
+            + fillet_compliance(coef, u_f, s_f, a1, beam.youngs_modulus, beam.face_width)
+    };
+    let m = mesh(g, ToothForm::Generated, false, vec![])?;
+    let phi = m.kinematics.angular_pitch;
+    let n = 4000;
+    let sum: f64 = (0..n)
+        .map(|j| {
+            let t = (j as f64 + 0.5) / n as f64 * phi;
+            let pairs = m.contacts(t);
+            pairs
+                .as_slice()
+                .iter()
+                .map(|c| {
+                    let r = model.rolls(c.pair.s);
+                    1.0 / (1.0 / model.hertz + tooth(0, r[0]) + tooth(1, r[1]))
+                })
+                .sum::<f64>()
+        })
+        .sum();
+    Ok(sum / n as f64)
+}
+
+/// How much each of ROSS's three choices moves our mean (the rest is ROSS's kinematics).
+fn decomposition(md: &mut String) -> Result<()> {
+    md.push_str(
+        "\nEach choice on its own, mean mesh stiffness of the generated form in 1e8 N/m on our path of contact \
+         (the last step, ROSS's kinematics, is the test's harness):\n\n| pair | ours | with ROSS's u_f | with \
+         ROSS's θ_f | with both | ROSS (its kinematics too) |\n|---|---|---|---|---|---|\n",
+    );
+    for (z1, z2, m, bores, ross) in ROSS {
+        let g = ross_geometry(z1, z2, m, bores)?;
+        let k = [(false, false), (true, false), (false, true), (true, true)]
+            .map(|(u, t)| mean_with_choices(&g, u, t));
+        let [a, b, c, d] =
+            [&k[0], &k[1], &k[2], &k[3]].map(|r| r.as_ref().map(|v| *v / 1e8).unwrap_or(f64::NAN));
+        writeln!(md, "| {z1}/{z2} m{m} | {a:.3} | {b:.3} | {c:.3} | {d:.3} | {:.3} |", ross[0] / 1e8)
+            .unwrap();
+    }
     Ok(())
 }
 
