@@ -3,7 +3,8 @@
 //! i.e. two pair curves (healthy and cracked pinion variant) of 3 × 257 nodes each, every node
 //! a Gauss–Legendre evaluation of both teeth's bending/shear/axial integrals; then one pinion
 //! revolution of k(θ1) at 256 samples per mesh period (the CSV of `geardyn stiffness`), and the
-//! O(1) lookup the dynamics calls.
+//! O(1) lookup the dynamics calls. The table is built with both tooth forms (the generated one
+//! adds the fillet's 4 × 16-node integrals to every node).
 //!
 //! Run: `cargo bench -p geardyn --bench stiffness`.
 
@@ -14,9 +15,9 @@ use geardyn::{
     Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, ToothForm, WheelId,
 };
 
-fn options() -> StiffnessOptions {
+fn options(tooth_form: ToothForm) -> StiffnessOptions {
     StiffnessOptions {
-        model: StiffnessModel::PotentialEnergy { fillet_foundation: true, tooth_form: ToothForm::Classic },
+        model: StiffnessModel::PotentialEnergy { fillet_foundation: true, tooth_form },
         mean: None,
         faults: vec![Fault::RootCrack {
             wheel: WheelId::Pinion,
@@ -29,7 +30,11 @@ fn options() -> StiffnessOptions {
 
 fn bench(c: &mut Criterion) {
     let geometry = Geometry::new(&GearPair::seed_table1()).unwrap();
-    let options = options();
+    let generated = options(ToothForm::Generated);
+    c.bench_function("build cracked PE stiffness table, generated tooth (seed pair)", |b| {
+        b.iter(|| MeshStiffness::build(black_box(&geometry), black_box(&generated)).unwrap())
+    });
+    let options = options(ToothForm::Classic);
     c.bench_function("build cracked PE stiffness table (seed pair)", |b| {
         b.iter(|| MeshStiffness::build(black_box(&geometry), black_box(&options)).unwrap())
     });

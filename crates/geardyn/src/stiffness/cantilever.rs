@@ -334,25 +334,25 @@ impl ToothBeam {
         }
         let (e, nu, w) = (self.youngs_modulus, self.poisson_ratio, self.face_width);
         let (c1, s1) = (alpha1.cos(), alpha1.sin());
-        let section = |phi: f64| {
-            let (x, h) = fillet.point(phi);
-            let t = cracked.map_or(2.0 * h, |h_q| h + h_q);
-            (x, t, fillet.round.fillet_tangent(phi).0)
-        };
-        let pieces = FILLET_PIECES;
+        // One pass over the nodes: ∫ 12 (M/F)² x′/t³ dφ and ∫ x′/t dφ (the shear and axial
+        // densities are constants times 1/t), each node's fillet point computed once.
+        let (mut bending, mut inverse_thickness) = (0.0, 0.0);
+        let step = (b - a) / FILLET_PIECES as f64;
+        for piece in 0..FILLET_PIECES {
+            let mid = a + (piece as f64 + 0.5) * step;
+            for (node, weight) in rule.nodes.iter().zip(&rule.weights) {
+                let phi = mid + 0.5 * step * node;
+                let ((x, h), (dx, _)) = fillet.round.fillet_point_and_tangent(phi);
+                let t = cracked.map_or(2.0 * h, |h_q| h + h_q);
+                let wdx = 0.5 * step * weight * dx;
+                bending += section_bending_density(c1 * (x_c - x) - s1 * h_c, t, e, w) * wdx;
+                inverse_thickness += wdx / t;
+            }
+        }
         ToothCompliance {
-            bending: rule.integrate_composite(a, b, pieces, |phi| {
-                let (x, t, dx) = section(phi);
-                section_bending_density(c1 * (x_c - x) - s1 * h_c, t, e, w) * dx
-            }),
-            shear: rule.integrate_composite(a, b, pieces, |phi| {
-                let (_, t, dx) = section(phi);
-                section_shear_density(alpha1, t, e, nu, w) * dx
-            }),
-            axial: rule.integrate_composite(a, b, pieces, |phi| {
-                let (_, t, dx) = section(phi);
-                section_axial_density(alpha1, t, e, w) * dx
-            }),
+            bending,
+            shear: section_shear_density(alpha1, 1.0, e, nu, w) * inverse_thickness,
+            axial: section_axial_density(alpha1, 1.0, e, w) * inverse_thickness,
         }
     }
 

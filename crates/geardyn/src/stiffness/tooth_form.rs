@@ -160,9 +160,16 @@ impl RackRound {
 
     /// Derivative (dx/dφ, dh/dφ) of the fillet point, m/rad.
     pub fn fillet_tangent(&self, phi: f64) -> (f64, f64) {
+        self.fillet_point_and_tangent(phi).1
+    }
+
+    /// The fillet point (x, h) and its derivative (dx/dφ, dh/dφ) at φ in one evaluation: the
+    /// rotation into the tooth frame (x, h) = R(−φ) P and its derivative R(−φ) P′ + R′(−φ) P.
+    pub fn fillet_point_and_tangent(&self, phi: f64) -> ((f64, f64), (f64, f64)) {
         let ([pu, pv], [dpu, dpv]) = self.fixed_point(phi);
         let (s, c) = phi.sin_cos();
-        (-dpu * s - pu * c + dpv * c - pv * s, dpu * c - pu * s + dpv * s + pv * c)
+        let point = (-pu * s + pv * c, pu * c + pv * s);
+        (point, (-dpu * s - pu * c + dpv * c - pv * s, dpu * c - pu * s + dpv * s + pv * c))
     }
 }
 
