@@ -140,7 +140,13 @@ fn ross_section(md: &mut String) -> Result<()> {
         .unwrap();
     }
     md.push_str(include_str!("tooth_form_ross_notes.md"));
-    decomposition(md)
+    decomposition(md)?;
+    md.push_str("\nThe ROSS run (`crates/geardyn/examples/tooth_form_ross.py`):\n\n```python\n");
+    md.push_str(include_str!("tooth_form_ross.py"));
+    md.push_str("```\n\nIts output (recorded; the numbers of the tests):\n\n```\n");
+    md.push_str(include_str!("tooth_form_ross_output.txt"));
+    md.push_str("```\n");
+    Ok(())
 }
 
 /// ROSS's pair with E = 206 GPa and its ρ* = c*/(1 − sin α).

@@ -7,7 +7,7 @@
 //! tip radius ρ* = c*/(1 − sin α) = 0.37995), no profile shift, and the bores below;
 //! `Mesh(driving, driven).stiffness_range` over one mesh period (1000 points), mean over the
 //! first 999 (the last repeats the first), max and min over all. The script and its output are
-//! in docs/tooth-form.md.
+//! in crates/geardyn/examples/tooth_form_ross.py (and docs/tooth-form.md).
 //!
 //! ROSS's assumptions, matched here on purpose so that what is compared is the tooth model:
 //! - Kinematics: ROSS lets the driving tooth's pressure angle run linearly from its form circle
@@ -19,6 +19,9 @@
 //!   projection on the centre line (u_f = x_c − r_f); ours to where the load line crosses it
 //!   (x_c − h_c tan α_m − r_f, see [`geardyn::stiffness::fillet`]); the harness uses ROSS's.
 //! - Hertz: π E b / (4 (1 − ν²)), the same as ours for one material.
+//!
+//! Also each tooth compliance (bending, shear, axial) against ROSS's own methods at four contacts,
+//! to 1e-7 (ROSS's adaptive quadrature).
 //!
 //! Tolerance 1.5 % (issue 17) on mean, max and min; the harness matches to better than that,
 //! the residual is ROSS's adaptive quadrature and its 1000-point sampling of the extremes.
@@ -285,5 +288,49 @@ fn a_generated_crack_of_depth_zero_is_the_healthy_tooth_and_deeper_cracks_weaken
         let c = at(q);
         assert!(c > prev, "q {q}: {c:e} ≤ {prev:e}");
         prev = c;
+    }
+}
+
+#[test]
+fn the_outline_spans_root_to_tip_and_draws_the_crack_from_the_widest_section() {
+    let g = ross_pair(19, 34, 4.0, [30.0, 50.0]);
+    let (q, nu) = (2e-3, 45f64.to_radians());
+    let o = tooth_outline(&g, WheelId::Pinion, 50, Some((q, nu))).unwrap();
+    let r = |p: (f64, f64)| p.0.hypot(p.1);
+    assert!((r(*o.involute.last().unwrap()) - g.tip_radius[0]).abs() < 1e-12);
+    assert!((r(o.fillet[0]) - g.root_radius[0]).abs() < 1e-12);
+    // The root arc starts in the middle of the tooth space (polar angle π/z from the centre line).
+    let p = o.root[0];
+    assert!((p.0.atan2(p.1) - std::f64::consts::PI / 19.0).abs() < 1e-12);
+    let beam = ToothBeam::with_form(&g, WheelId::Pinion, ToothForm::Generated).unwrap();
+    let [start, tip] = o.crack.unwrap();
+    assert!((start.0 - beam.crack_start_half_thickness()).abs() < 1e-15);
+    assert!(((start.0 - tip.0).hypot(start.1 - tip.1) - q).abs() < 1e-15);
+    // The tip lies at h_q = h_c − q sin ν from the centre line (the section model's).
+    assert!((tip.0 - (beam.crack_start_half_thickness() - q * nu.sin())).abs() < 1e-15);
+}
+
+type ToothRow = (u32, f64, f64, f64, f64, f64);
+
+/// ROSS 2.3.0 `GearElementTVMS._inv_kb/_inv_ks/_inv_ka` (m/N) of one tooth at a contact of
+/// pressure angle φ (rad), called directly: (z, module mm, φ, 1/k_b, 1/k_s, 1/k_a).
+const ROSS_TOOTH: [ToothRow; 4] = [
+    (19, 4.0, 0.35, 1.6843230041342228e-10, 5.213779412395124e-10, 1.2547235515924243e-11),
+    (19, 4.0, 0.40, 2.569683890186818e-10, 5.9081300107566e-10, 2.1529728497883055e-11),
+    (62, 2.0, 0.35, 8.998101033081477e-11, 4.5112682379935343e-10, 1.639315150966396e-11),
+    (62, 2.0, 0.40, 4.633541119489807e-10, 7.375819665610016e-10, 3.8275505037545074e-11),
+];
+
+#[test]
+fn tooth_compliances_match_ross_to_its_quadrature_tolerance() {
+    // ROSS integrates with scipy's adaptive quad (relative tolerance 1.5e-8); 1e-7 allows it.
+    for (z, m, phi, kb, ks, ka) in ROSS_TOOTH {
+        let g = ross_pair(z, if z == 19 { 34 } else { 62 }, m, [30.0, 30.0]);
+        let beam = ToothBeam::with_form(&g, WheelId::Pinion, ToothForm::Generated).unwrap();
+        let c = beam.compliance(phi.tan(), None, &GaussLegendre::new(INVOLUTE_NODES));
+        for (what, got, want) in [("bending", c.bending, kb), ("shear", c.shear, ks), ("axial", c.axial, ka)]
+        {
+            assert!((got / want - 1.0).abs() < 1e-7, "z {z} φ {phi} {what}: {got:e} vs ROSS {want:e}");
+        }
     }
 }
