@@ -164,5 +164,6 @@ fn make_summary(
 fn stiffness_report(p: &Prepared) -> StiffnessReport {
     let faults = &p.stiffness.faults;
     let revolutions = default_revolutions(&p.geometry, faults);
-    StiffnessReport::new(&p.geometry, &p.model.mesh, faults, revolutions, p.stiffness.mean.is_some())
+    let form = p.case.stiffness.tooth_form();
+    StiffnessReport::new(&p.geometry, &p.model.mesh, faults, revolutions, p.stiffness.mean.is_some(), form)
 }

@@ -212,6 +212,10 @@ pub struct StiffnessSection {
     pub k_double_n_per_m: Option<f64>,
     /// Include the fillet-foundation compliance in `potential_energy`. Default true.
     pub fillet_foundation: bool,
+    /// Tooth form of the potential-energy model (and of the PE ratio `rectangular` takes):
+    /// `generated` (default: the rack-cut tooth with its trochoidal fillet) or `classic` (the
+    /// seed's involute to the root circle).
+    pub tooth_form: Option<ToothFormName>,
     /// CSV file of the `table` model (relative to the case file).
     pub file: Option<String>,
     /// Shape of the `iso6336` stiffness: `constant` (default) or `rectangular`.
@@ -227,6 +231,7 @@ impl Default for StiffnessSection {
             k_single_n_per_m: None,
             k_double_n_per_m: None,
             fillet_foundation: true,
+            tooth_form: None,
             file: None,
             shape: None,
         }
@@ -265,6 +270,27 @@ impl Default for DampingSection {
         DampingSection {
             ratio: geardyn::dynamics::Damping::default().ratio,
             model: DampingModelName::Proportional,
+        }
+    }
+}
+
+/// Tooth forms of the potential-energy model (SPEC §3).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ToothFormName {
+    /// The rack-cut tooth: involute from the form circle, trochoidal fillet, undercut.
+    #[default]
+    Generated,
+    /// Involute down to the root circle, straight below the base circle (the seed's).
+    Classic,
+}
+
+impl StiffnessSection {
+    /// The tooth form (default `generated`).
+    pub fn tooth_form(&self) -> geardyn::ToothForm {
+        match self.tooth_form.unwrap_or_default() {
+            ToothFormName::Generated => geardyn::ToothForm::Generated,
+            ToothFormName::Classic => geardyn::ToothForm::Classic,
         }
     }
 }

@@ -77,6 +77,7 @@ impl Case {
         used("file", s.file.is_some(), &[M::Table])?;
         used("shape", s.shape.is_some(), &[M::Iso6336])?;
         used("fillet_foundation", !s.fillet_foundation, &[M::PotentialEnergy, M::Rectangular])?;
+        // `tooth_form` is read by every model: the report's potential-energy reference uses it.
         Ok(match s.model {
             M::Constant => match (s.k_n_per_m, s.mean_n_per_m) {
                 (Some(k), _) => StiffnessModel::Constant { k: positive_stiffness("stiffness.k_n_per_m", k)? },
@@ -96,7 +97,7 @@ impl Case {
             M::Rectangular => self.rectangular(geometry)?,
             M::PotentialEnergy => StiffnessModel::PotentialEnergy {
                 fillet_foundation: s.fillet_foundation,
-                tooth_form: geardyn::ToothForm::Classic,
+                tooth_form: s.tooth_form(),
             },
             M::Iso6336 => StiffnessModel::Iso6336 { shape: iso_shape(s.shape) },
             M::Table => {
@@ -125,7 +126,7 @@ impl Case {
                 let options = StiffnessOptions {
                     model: StiffnessModel::PotentialEnergy {
                         fillet_foundation: s.fillet_foundation,
-                        tooth_form: geardyn::ToothForm::Classic,
+                        tooth_form: s.tooth_form(),
                     },
                     mean: None,
                     faults: vec![],
@@ -158,7 +159,8 @@ impl Case {
 
     /// The `[[fault]]` entries in SI units, each key checked.
     pub fn faults(&self, geometry: &Geometry) -> Result<Vec<Fault>, InvalidKey> {
-        self.faults.iter().enumerate().map(|(i, f)| fault(i, f, geometry)).collect()
+        let form = self.stiffness.tooth_form();
+        self.faults.iter().enumerate().map(|(i, f)| fault(i, f, geometry, form)).collect()
     }
 
     /// Wheel, tooth and angle (rad) of the crack the crack table uses: the first root crack of
@@ -213,7 +215,12 @@ fn iso_shape(shape: Option<IsoShapeName>) -> IsoShape {
 }
 
 /// One `[[fault]]` entry (index `i`).
-fn fault(i: usize, f: &crate::schema::FaultSection, geometry: &Geometry) -> Result<Fault, InvalidKey> {
+fn fault(
+    i: usize,
+    f: &crate::schema::FaultSection,
+    geometry: &Geometry,
+    form: geardyn::ToothForm,
+) -> Result<Fault, InvalidKey> {
     let key = |k: &str| format!("fault.{i}.{k}");
     let wheel = wheel_id(f.wheel);
     let teeth = geometry.teeth(wheel);
@@ -278,7 +285,14 @@ fn fault(i: usize, f: &crate::schema::FaultSection, geometry: &Geometry) -> Resu
                     "45 is typical",
                 ));
             }
-            let beam = ToothBeam::new(geometry, wheel);
+            let beam = ToothBeam::with_form(geometry, wheel, form).map_err(|e| {
+                invalid(
+                    "stiffness.tooth_form",
+                    format!("\"{}\"", form.name()),
+                    &format!("the {wheel}'s generated tooth cannot be built for the crack: {e}"),
+                    "use tooth_form = \"classic\"",
+                )
+            })?;
             let max_mm = max_crack_depth(beam.crack_start_half_thickness(), angle.to_radians()) * 1e3;
             if !(depth.is_finite() && depth >= 0.0 && depth < max_mm) {
                 return Err(invalid(

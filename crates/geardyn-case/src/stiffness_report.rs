@@ -17,7 +17,7 @@
 use std::f64::consts::PI;
 
 use geardyn::stiffness::{Iso6336, PotentialEnergyModel};
-use geardyn::{Fault, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions};
+use geardyn::{Fault, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, ToothForm};
 use serde::Serialize;
 
 use crate::error::{CaseError, CaseResult};
@@ -34,6 +34,10 @@ pub struct StiffnessReport {
     pub model: String,
     /// Whether the curve was scaled to a given mean.
     pub scaled_to_mean: bool,
+    /// Tooth form of the potential-energy model (`[stiffness] tooth_form`): the form of the
+    /// curve for `potential_energy` (and of the ratio `rectangular` takes from it) and of the
+    /// `potential_energy` reference below.
+    pub tooth_form: &'static str,
     /// Mean of the healthy mesh stiffness over one mesh period, N/m.
     pub mean_n_per_m: f64,
     /// Maximum of the healthy mesh stiffness over one mesh period, N/m.
@@ -175,6 +179,7 @@ impl StiffnessReport {
         faults: &[Fault],
         revolutions: f64,
         scaled: bool,
+        tooth_form: ToothForm,
     ) -> Self {
         let phi = mesh.kinematics.angular_pitch;
         let (_, max, min) = sample_stats(0.0, phi, 4096, |t| mesh.healthy_mesh_stiffness(t));
@@ -185,7 +190,7 @@ impl StiffnessReport {
         let (_, reduction, _) =
             sample_stats(0.0, span, n, |t| 1.0 - mesh.mesh_stiffness(t) / mesh.healthy_mesh_stiffness(t));
         let iso = Iso6336::new(geometry);
-        let (potential_energy, pe_warnings) = pe_reference(geometry);
+        let (potential_energy, pe_warnings) = pe_reference(geometry, tooth_form);
         let mut warnings: Vec<String> = geometry.warnings.clone();
         warnings.extend(mesh.warnings().iter().cloned());
         warnings.extend(iso.warnings.iter().cloned());
@@ -197,6 +202,7 @@ impl StiffnessReport {
         StiffnessReport {
             model: mesh.model_name().to_string(),
             scaled_to_mean: scaled,
+            tooth_form: tooth_form.name(),
             mean_n_per_m: mesh.healthy_mean(),
             max_n_per_m: max,
             min_n_per_m: min,
@@ -228,12 +234,9 @@ impl StiffnessReport {
 
 /// The healthy potential-energy curve with the fillet foundation and its pitch-point springs.
 /// None (with the reason as a warning) if the tooth geometry defeats the model.
-fn pe_reference(geometry: &Geometry) -> (Option<PeReport>, Vec<String>) {
+fn pe_reference(geometry: &Geometry, tooth_form: ToothForm) -> (Option<PeReport>, Vec<String>) {
     let options = StiffnessOptions {
-        model: StiffnessModel::PotentialEnergy {
-            fillet_foundation: true,
-            tooth_form: geardyn::ToothForm::Classic,
-        },
+        model: StiffnessModel::PotentialEnergy { fillet_foundation: true, tooth_form },
         mean: None,
         faults: vec![],
     };
@@ -286,18 +289,19 @@ pub const CRACK_TABLE_DEPTHS_MM: [f64; 8] = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 
 pub fn crack_table(
     geometry: &Geometry,
     fillet_foundation: bool,
+    tooth_form: ToothForm,
     wheel: geardyn::WheelId,
     tooth: u32,
     angle: f64,
 ) -> CaseResult<CrackTable> {
     let build = |faults: Vec<Fault>| {
-        let model =
-            StiffnessModel::PotentialEnergy { fillet_foundation, tooth_form: geardyn::ToothForm::Classic };
+        let model = StiffnessModel::PotentialEnergy { fillet_foundation, tooth_form };
         MeshStiffness::build(geometry, &StiffnessOptions { model, mean: None, faults })
             .map_err(|source| CaseError::Model { context: "the crack table".into(), source })
     };
     let healthy = build(vec![])?;
-    let beam = geardyn::stiffness::cantilever::ToothBeam::new(geometry, wheel);
+    let beam = geardyn::stiffness::cantilever::ToothBeam::with_form(geometry, wheel, tooth_form)
+        .map_err(CaseError::model("the crack table's tooth"))?;
     let max_depth = geardyn::stiffness::crack::max_crack_depth(beam.crack_start_half_thickness(), angle);
     // The tooth's first engagement k (pinion tooth k mod z1, gear tooth k mod z2): k = tooth.
     let phi = healthy.kinematics.angular_pitch;
@@ -367,12 +371,13 @@ pub fn stiffness_analysis(
         Some(r) => r,
         None => default_revolutions(&geometry, &options.faults),
     };
+    let form = loaded.case.stiffness.tooth_form();
     let mut report =
-        StiffnessReport::new(&geometry, &mesh, &options.faults, revolutions, options.mean.is_some());
+        StiffnessReport::new(&geometry, &mesh, &options.faults, revolutions, options.mean.is_some(), form);
     if with_crack_table {
         let (wheel, tooth, angle) = loaded.case.crack_table_site();
         let ff = loaded.case.stiffness.fillet_foundation;
-        report.crack_table = Some(crack_table(&geometry, ff, wheel, tooth, angle)?);
+        report.crack_table = Some(crack_table(&geometry, ff, form, wheel, tooth, angle)?);
     }
     Ok(StiffnessAnalysis { geometry, options, mesh, report, revolutions })
 }

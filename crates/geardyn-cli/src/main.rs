@@ -63,6 +63,11 @@ enum Command {
         /// enough for one gear revolution when a gear tooth is faulty).
         #[arg(long, value_name = "R")]
         revolutions: Option<f64>,
+        /// Draw the generated tooth (involute, trochoidal fillet, root, the case's root crack)
+        /// of the pinion, or of the gear when the case's first root crack is on the gear (PNG or
+        /// SVG by extension).
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        tooth_plot: Option<PathBuf>,
     },
     /// Flank friction over one engagement at constant speed and torque (the seed's Fig. 3–4):
     /// N, v_s, μ, friction force and torques per pair; mean loss against the loss factor H_V.
@@ -178,8 +183,9 @@ fn run(cli: Cli) -> CliResult<()> {
             &case.set,
             commands::friction::Outputs { plot: plot.as_deref(), out: out.as_deref(), json },
         ),
-        Command::Stiffness { case, json, out, plot, crack_table, revolutions } => {
-            let args = commands::stiffness::StiffnessArgs { json, out, plot, crack_table, revolutions };
+        Command::Stiffness { case, json, out, plot, crack_table, revolutions, tooth_plot } => {
+            let args =
+                commands::stiffness::StiffnessArgs { json, out, plot, crack_table, revolutions, tooth_plot };
             commands::stiffness::run(&case.case, &case.set, &args)
         }
         Command::Analyze(args) => commands::analyze::run(&args),

@@ -303,3 +303,55 @@ fn bad_command_options_are_errors() {
     let e = fails(&["stiffness", "examples/paper.toml", "--plot", "k.jpg"]);
     assert!(e.contains("must end in .png or .svg"), "{e}");
 }
+
+/// Issue 17: `[stiffness] tooth_form` — `generated` is the default of a new case, the shipped
+/// examples pin `classic` (their outputs are the golden files), `stiffness --json` says which
+/// form was used, the two forms give different potential-energy curves (the generated tooth is
+/// stiffer, docs/tooth-form.md), and `--tooth-plot` draws the tooth with its crack.
+#[test]
+fn the_tooth_form_is_chosen_reported_and_drawn() {
+    let pe = ["--set", "stiffness.model=potential_energy", "--set", "stiffness.mean_n_per_m=4.621106e8"];
+    let json = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec!["stiffness", "examples/paper.toml", "--json"];
+        args.extend_from_slice(extra);
+        serde_json::from_str(&ok(&args)).unwrap()
+    };
+    assert_eq!(json(&[])["tooth_form"], "classic", "the seed example pins the classic form");
+    let classic = json(&pe);
+    let generated = json(&[&pe[..], &["--set", "stiffness.tooth_form=generated"]].concat());
+    assert_eq!(generated["tooth_form"], "generated");
+    let pe_mean = |v: &serde_json::Value| v["potential_energy"]["mean_n_per_m"].as_f64().unwrap();
+    assert!(
+        pe_mean(&generated) > pe_mean(&classic) * 1.01,
+        "{} vs {}",
+        pe_mean(&generated),
+        pe_mean(&classic)
+    );
+    // A case that does not name the form gets the generated one.
+    let text = paper_text().replace("tooth_form = \"classic\"", "");
+    let (_dir, path) = temp_case(&text);
+    let v: serde_json::Value =
+        serde_json::from_str(&ok(&["stiffness", path.to_str().unwrap(), "--json"])).unwrap();
+    assert_eq!(v["tooth_form"], "generated");
+    let e = fails(&["stiffness", "examples/paper.toml", "--set", "stiffness.tooth_form=trochoid"]);
+    assert!(e.contains("unknown variant `trochoid`") && e.contains("`generated` or `classic`"), "{e}");
+    // The tooth plot, with the crack of a root-crack case.
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("tooth.png");
+    let cracked = std::fs::read_to_string(root().join("examples/paper-crack-35.toml"))
+        .unwrap()
+        .replace("kind = \"stiffness_reduction\"", "kind = \"root_crack\"")
+        .replace("fraction = 0.35", "depth_mm = 1.5 #");
+    let (_cdir, cpath) = temp_case(&cracked);
+    let out = geardyn(&[
+        "stiffness",
+        cpath.to_str().unwrap(),
+        "--set",
+        "stiffness.model=potential_energy",
+        "--tooth-plot",
+        png.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
+}

@@ -37,6 +37,8 @@ pub struct StiffnessArgs {
     pub crack_table: bool,
     /// Span in pinion revolutions.
     pub revolutions: Option<f64>,
+    /// Plot of the generated tooth.
+    pub tooth_plot: Option<std::path::PathBuf>,
 }
 
 /// Runs the command.
@@ -49,6 +51,9 @@ pub fn run(path: &Path, overrides: &[String], args: &StiffnessArgs) -> CliResult
     }
     if let Some(plot) = &args.plot {
         save(&figure(&geometry, &mesh, &options, &report), plot)?;
+    }
+    if let Some(file) = &args.tooth_plot {
+        save(&crate::plot::tooth::tooth_figure(&geometry, &options.faults)?, file)?;
     }
     if args.json {
         let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");

@@ -16,6 +16,7 @@ pub mod compare;
 pub mod response;
 pub mod signal;
 pub mod sweep;
+pub mod tooth;
 
 use crate::output::{write_atomic, AtomicFile};
 
