@@ -34,6 +34,7 @@ pub mod analysis;
 pub mod channels;
 pub mod dynamics;
 pub mod error;
+pub mod faults;
 pub mod friction;
 pub mod friction_report;
 pub mod geometry;

@@ -15,13 +15,13 @@
 
 use std::path::Path;
 
-use geardyn::stiffness::crack::{max_crack_depth, DEFAULT_CRACK_ANGLE_DEG};
-use geardyn::stiffness::{cantilever::ToothBeam, IsoShape, StiffnessTable, TableAbscissa};
+use geardyn::stiffness::crack::DEFAULT_CRACK_ANGLE_DEG;
+use geardyn::stiffness::{IsoShape, StiffnessTable, TableAbscissa};
 use geardyn::{Fault, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, WheelId};
 
 use crate::error::{CaseError, CaseResult, InvalidKey};
 use crate::load::LoadedCase;
-use crate::schema::{invalid, Case, FaultKindName, IsoShapeName, StiffnessModelName, WheelName};
+use crate::schema::{invalid, Case, FaultKindName, IsoShapeName, StiffnessModelName};
 
 impl Case {
     /// The stiffness options of the case for its geometry.
@@ -160,7 +160,7 @@ impl Case {
     /// The `[[fault]]` entries in SI units, each key checked.
     pub fn faults(&self, geometry: &Geometry) -> Result<Vec<Fault>, InvalidKey> {
         let form = self.stiffness.tooth_form();
-        self.faults.iter().enumerate().map(|(i, f)| fault(i, f, geometry, form)).collect()
+        self.faults.iter().enumerate().map(|(i, f)| crate::faults::fault(i, f, geometry, form)).collect()
     }
 
     /// Wheel, tooth and angle (rad) of the crack the crack table uses: the first root crack of
@@ -171,16 +171,9 @@ impl Case {
             .find(|f| f.kind == FaultKindName::RootCrack)
             .map(|f| {
                 let angle = f.angle_deg.unwrap_or(DEFAULT_CRACK_ANGLE_DEG).to_radians();
-                (wheel_id(f.wheel), f.tooth.max(0) as u32, angle)
+                (crate::faults::wheel_id(f.wheel), f.tooth.max(0) as u32, angle)
             })
             .unwrap_or((WheelId::Pinion, 0, DEFAULT_CRACK_ANGLE_DEG.to_radians()))
-    }
-}
-
-fn wheel_id(w: WheelName) -> WheelId {
-    match w {
-        WheelName::Pinion => WheelId::Pinion,
-        WheelName::Gear => WheelId::Gear,
     }
 }
 
@@ -211,102 +204,6 @@ fn iso_shape(shape: Option<IsoShapeName>) -> IsoShape {
     match shape.unwrap_or_default() {
         IsoShapeName::Constant => IsoShape::Constant,
         IsoShapeName::Rectangular => IsoShape::Rectangular,
-    }
-}
-
-/// One `[[fault]]` entry (index `i`).
-fn fault(
-    i: usize,
-    f: &crate::schema::FaultSection,
-    geometry: &Geometry,
-    form: geardyn::ToothForm,
-) -> Result<Fault, InvalidKey> {
-    let key = |k: &str| format!("fault.{i}.{k}");
-    let wheel = wheel_id(f.wheel);
-    let teeth = geometry.teeth(wheel);
-    if !(0..i64::from(teeth)).contains(&f.tooth) {
-        return Err(invalid(
-            &key("tooth"),
-            f.tooth,
-            &format!("the {wheel} has {teeth} teeth, numbered 0 to {}", teeth - 1),
-            &format!("use a tooth index from 0 to {}", teeth - 1),
-        ));
-    }
-    let tooth = f.tooth as u32;
-    let not_for = |k: &str, present: bool, kind: &str| -> Result<(), InvalidKey> {
-        if present {
-            return Err(invalid(
-                &key(k),
-                "(given)",
-                &format!("this key belongs to kind = \"{kind}\""),
-                "remove it",
-            ));
-        }
-        Ok(())
-    };
-    match f.kind {
-        FaultKindName::StiffnessReduction => {
-            not_for("depth_mm", f.depth_mm.is_some(), "root_crack")?;
-            not_for("angle_deg", f.angle_deg.is_some(), "root_crack")?;
-            let fraction = f.fraction.ok_or_else(|| {
-                invalid(
-                    &key("fraction"),
-                    "(missing)",
-                    "a stiffness_reduction needs the fraction lost",
-                    "e.g. fraction = 0.35 (the seed uses 0.1, 0.2, 0.35)",
-                )
-            })?;
-            if !(0.0..1.0).contains(&fraction) {
-                return Err(invalid(
-                    &key("fraction"),
-                    fraction,
-                    "must lie in [0, 1) (1 would remove the tooth)",
-                    "the seed uses 0.1, 0.2 and 0.35",
-                ));
-            }
-            Ok(Fault::StiffnessReduction { wheel, tooth, fraction })
-        }
-        FaultKindName::RootCrack => {
-            not_for("fraction", f.fraction.is_some(), "stiffness_reduction")?;
-            let depth = f.depth_mm.ok_or_else(|| {
-                invalid(
-                    &key("depth_mm"),
-                    "(missing)",
-                    "a root_crack needs its depth",
-                    "give the crack depth in mm, e.g. depth_mm = 2.0",
-                )
-            })?;
-            let angle = f.angle_deg.unwrap_or(DEFAULT_CRACK_ANGLE_DEG);
-            if !(angle > 0.0 && angle < 90.0) {
-                return Err(invalid(
-                    &key("angle_deg"),
-                    angle,
-                    "must lie strictly between 0 and 90° to the tooth centre line",
-                    "45 is typical",
-                ));
-            }
-            let beam = ToothBeam::with_form(geometry, wheel, form).map_err(|e| {
-                invalid(
-                    "stiffness.tooth_form",
-                    format!("\"{}\"", form.name()),
-                    &format!("the {wheel}'s generated tooth cannot be built for the crack: {e}"),
-                    "use tooth_form = \"classic\"",
-                )
-            })?;
-            let max_mm = max_crack_depth(beam.crack_start_half_thickness(), angle.to_radians()) * 1e3;
-            if !(depth.is_finite() && depth >= 0.0 && depth < max_mm) {
-                return Err(invalid(
-                    &key("depth_mm"),
-                    depth,
-                    &format!(
-                        "must be ≥ 0 and below {max_mm:.3} mm, where a crack at {angle}° reaches the tooth centre line \
-                         (the deepest crack the model holds)"
-                    ),
-                    "use a smaller depth, or a smaller angle_deg",
-                ));
-            }
-            Ok(Fault::RootCrack { wheel, tooth, depth: depth * 1e-3, angle: angle.to_radians() })
-        }
     }
 }
 
