@@ -82,8 +82,28 @@ fn csv(curve: &FrictionCurve, omega1: f64) -> String {
     out
 }
 
-/// The plot of the engagement.
+/// The plot of the engagement: four panels along the path of contact for the tracked pair,
+/// and the mesh friction torques over several mesh periods.
 fn figure(curve: &FrictionCurve, geometry: &Geometry, report: &FrictionReport) -> Figure {
+    let mut panels = engagement_panels(curve, geometry, report);
+    panels.push(mesh_torque_panel(curve, geometry, report));
+    Figure {
+        title: format!(
+            "Flank friction over one engagement — {}, mean μ = {:.3}, {:.0} rpm, {:.0} N m; efficiency {:.2} %",
+            report.model,
+            report.mean_coefficient,
+            report.pinion_speed_rpm,
+            report.pinion_torque_nm,
+            100.0 * report.efficiency
+        ),
+        panels,
+        size: Some((1200, 60 + 5 * 330)),
+    }
+}
+
+/// Force, sliding velocity, μ and the pair's friction torques against s, the tracked pair from
+/// A to E, double contact shaded, A B P D E marked.
+fn engagement_panels(curve: &FrictionCurve, geometry: &Geometry, report: &FrictionReport) -> Vec<Panel> {
     let p = &geometry.path;
     let mm = |s: f64| s * 1e3;
     let tracked: Vec<_> = curve.tracked().collect();
@@ -114,6 +134,36 @@ fn figure(curve: &FrictionCurve, geometry: &Geometry, report: &FrictionReport) -
         x_range: Some((mm(p.s_a), mm(p.s_e))),
     };
     let pick = |g: fn(&geardyn::friction::PairFriction) -> f64| tracked.iter().map(|(_, f)| g(f)).collect();
+    vec![
+        along(
+            "force on the pair (N)",
+            vec![
+                series("normal force N", 0, pick(|f| f.contact.normal_force)),
+                series("friction force μλN", 1, pick(|f| f.friction_force)),
+            ],
+        ),
+        along(
+            "sliding velocity v_s (m/s)",
+            vec![series("v_s = ω₁s − ω₂(L − s)", 0, pick(|f| f.sliding_velocity))],
+        ),
+        along(
+            "friction coefficient μ",
+            vec![series(&format!("μ ({})", report.model), 4, pick(|f| f.coefficient))],
+        ),
+        along(
+            "friction torque of the pair (N m)",
+            vec![
+                series("on the pinion, −μλN s", 0, pick(|f| f.torque[0])),
+                series("on the gear, +μλN (L − s)", 1, pick(|f| f.torque[1])),
+            ],
+        ),
+    ]
+}
+
+/// The mesh friction torques on both wheels against the pinion angle over the sampled periods,
+/// multi-contact shaded, the pitch-point passages marked.
+fn mesh_torque_panel(curve: &FrictionCurve, geometry: &Geometry, report: &FrictionReport) -> Panel {
+    let p = &geometry.path;
     let deg = 180.0 / std::f64::consts::PI;
     let theta: Vec<f64> = curve.samples.iter().map(|m| m.theta1 * deg).collect();
     let mesh_series = |label: &str, color, i: usize| Series {
@@ -124,64 +174,33 @@ fn figure(curve: &FrictionCurve, geometry: &Geometry, report: &FrictionReport) -
         stems: false,
     };
     let pitch_offset = (p.s_p - p.s_a) / geometry.base_radius[0];
-    let mesh_markers: Vec<Marker> = (0..=curve.periods)
+    let markers: Vec<Marker> = (0..=curve.periods)
         .map(|k| (k as f64 * curve.angular_pitch + pitch_offset) * deg)
         .filter(|x| *x <= theta.last().copied().unwrap_or(0.0))
         .map(|x| Marker { x, label: " P".into(), color: 7 })
         .collect();
-    let mesh_bands = curve
+    let bands = curve
         .multi_contact_intervals()
         .into_iter()
         .map(|(a, b)| Band { x: (a * deg, b * deg), color: 2, label: "double contact".into() })
         .collect();
-    Figure {
-        title: format!(
-            "Flank friction over one engagement — {}, mean μ = {:.3}, {:.0} rpm, {:.0} N m; efficiency {:.2} %",
-            report.model,
-            report.mean_coefficient,
-            report.pinion_speed_rpm,
-            report.pinion_torque_nm,
-            100.0 * report.efficiency
-        ),
-        panels: vec![
-            along(
-                "force on the pair (N)",
-                vec![
-                    series("normal force N", 0, pick(|f| f.contact.normal_force)),
-                    series("friction force μλN", 1, pick(|f| f.friction_force)),
-                ],
-            ),
-            along("sliding velocity v_s (m/s)", vec![series("v_s = ω₁s − ω₂(L − s)", 0, pick(|f| f.sliding_velocity))]),
-            along("friction coefficient μ", vec![series(&format!("μ ({})", report.model), 4, pick(|f| f.coefficient))]),
-            along(
-                "friction torque of the pair (N m)",
-                vec![
-                    series("on the pinion, −μλN s", 0, pick(|f| f.torque[0])),
-                    series("on the gear, +μλN (L − s)", 1, pick(|f| f.torque[1])),
-                ],
-            ),
-            {
-                // With a constant μ both torques are −μ F p_b/2 in double contact: say why
-                // only one line shows there.
-                let gear = if matches!(report.model, "coulomb" | "iso_tr_14179") {
-                    "on the gear (= the pinion's in double contact)"
-                } else {
-                    "on the gear"
-                };
-                let series = vec![mesh_series("on the pinion", 0, 0), mesh_series(gear, 1, 1)];
-                Panel {
-                    x_label: "pinion angle θ₁ (deg; the tracked pair enters at 0)".into(),
-                    y_label: "mesh friction torque (N m)".into(),
-                    y_range: headroom(&series),
-                    legend: Default::default(),
-                    series,
-                    bands: mesh_bands,
-                    markers: mesh_markers,
-                    x_range: None,
-                }
-            },
-        ],
-        size: Some((1200, 60 + 5 * 330)),
+    // With a constant μ both torques are −μ F p_b/2 in double contact: say why only one line
+    // shows there.
+    let gear = if matches!(report.model, "coulomb" | "iso_tr_14179") {
+        "on the gear (= the pinion's in double contact)"
+    } else {
+        "on the gear"
+    };
+    let series = vec![mesh_series("on the pinion", 0, 0), mesh_series(gear, 1, 1)];
+    Panel {
+        x_label: "pinion angle θ₁ (deg; the tracked pair enters at 0)".into(),
+        y_label: "mesh friction torque (N m)".into(),
+        y_range: headroom(&series),
+        legend: Default::default(),
+        series,
+        bands,
+        markers,
+        x_range: None,
     }
 }
 
