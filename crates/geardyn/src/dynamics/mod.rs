@@ -8,6 +8,8 @@ pub mod contact;
 pub mod damping;
 pub mod drive;
 pub mod energy;
+pub mod lateral;
+pub mod mesh_element;
 pub mod mode;
 pub mod model;
 pub mod reduced;
@@ -24,6 +26,8 @@ use crate::stiffness::MeshStiffness;
 pub use contact::ContactMode;
 pub use damping::{Damping, DampingModel};
 pub use drive::{Drive, Load, Ripple};
+pub use lateral::{BearingSupport, CoupledModel, CoupledOptions, CoupledSample, DriveLine, LateralOptions};
+pub use mesh_element::{MeshElement, MeshMotion, PairForces};
 pub use mode::{MeshMode, ModePair, Sliding};
 pub use model::{MeshState, TorsionalModel};
 pub use reduced::ReducedModel;
@@ -89,8 +93,9 @@ impl TorsionalModel {
         let pitch = options.pitch_point_events.unwrap_or(false);
         let offsets = mesh.kinematics.event_offsets(pitch);
         let reduced_mass = geometry.reduced_mass;
+        let mean_stiffness = mesh.healthy_mean();
         let damping_coefficient =
-            damping::mesh_damping_coefficient(options.damping.ratio, mesh.healthy_mean(), reduced_mass);
+            damping::mesh_damping_coefficient(options.damping.ratio, mean_stiffness, reduced_mass);
         let mut model = TorsionalModel {
             inertia: geometry.inertia,
             base_radius: geometry.base_radius,
@@ -111,6 +116,15 @@ impl TorsionalModel {
             offsets,
             mesh,
             coefficients: model::Coefficients::default(),
+            element: MeshElement::new(
+                geometry.line_of_action,
+                geometry.pair.backlash,
+                options.damping.model,
+                damping_coefficient,
+                mean_stiffness,
+                &options.friction,
+                options.friction_smoothing,
+            ),
         };
         model.coefficients = model::Coefficients::new(&model);
         Ok(model)

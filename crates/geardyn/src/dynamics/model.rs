@@ -20,14 +20,15 @@
 //! above and the table reads, with the divisions and the motor line precomputed
 //! ([`Coefficients`]).
 
-use crate::friction::{friction_direction, BearingFriction, FrictionModel, PairContact};
+use crate::friction::{BearingFriction, FrictionModel};
 use crate::mesh::{PairPosition, MAX_PAIRS};
 use crate::solver::{Context, EventSystem, Segment};
 use crate::stiffness::{curve::BOUNDARY_TOL, Contact, Contacts, MeshStiffness};
 
 use super::contact::ContactMode;
-use super::damping::{Damping, DampingModel};
+use super::damping::Damping;
 use super::drive::{rigid_body_speed_weights, Drive, Load};
+use super::mesh_element::{MeshElement, MeshMotion, PairForces};
 use super::mode::{MeshMode, ModePair, Sliding};
 use super::sliding::{sliding_margin, SlidingRate};
 use super::transmission_error::TransmissionError;
@@ -67,22 +68,14 @@ pub struct MeshState {
     pub mode: ContactMode,
 }
 
-/// The forces at one state: the algebraic part of the right-hand side, per pair (order of the
-/// mode's pairs) and summed. The right-hand side keeps only the accelerations (the rest is
+/// The forces at one state: the algebraic part of the right-hand side, the mesh element's pair
+/// forces and what the model adds. The right-hand side keeps only the accelerations (the rest is
 /// optimised away); [`TorsionalModel::mesh_state`] keeps everything.
 #[derive(Debug, Clone, Copy, Default)]
 struct Forces {
-    s: [f64; MAX_PAIRS],
-    k: [f64; MAX_PAIRS],
-    n: [f64; MAX_PAIRS],
-    vs: [f64; MAX_PAIRS],
-    mu: [f64; MAX_PAIRS],
-    lambda: [f64; MAX_PAIRS],
+    pairs: PairForces,
     dte: f64,
     dte_rate: f64,
-    stiffness: f64,
-    mesh_force: f64,
-    friction_torque: [f64; 2],
     bearing_torque: [f64; 2],
     drive_torque: f64,
     load_torque: f64,
@@ -96,24 +89,17 @@ struct Forces {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct Coefficients {
     /// 1/J1, 1/J2, 1/(kg m²).
-    inverse_inertia: [f64; 2],
-    /// c/k̄ of the proportional damping c_j = (c/k̄) k_j, s.
-    damping_per_stiffness: f64,
-    /// c/n of the constant damping with n pairs in contact (index n), N s/m.
-    damping_per_pairs: [f64; MAX_PAIRS + 1],
+    pub(crate) inverse_inertia: [f64; 2],
     /// √(k̄/m_e), rad/s.
-    natural_frequency: f64,
+    pub(crate) natural_frequency: f64,
     /// The motor line T = b (ω_s − ω_c), ω_c = w1 ω1 + w2 ω2 (the rigid-body speed,
     /// `drive::rigid_body_speed_weights`), as [ω_s, b, w1, w2] (rad/s, N m s, 1, 1).
-    motor: Option<[f64; 4]>,
-    /// Whether flank friction acts (a model other than `none`, and not μ = 0 Coulomb).
-    friction_acts: bool,
+    pub(crate) motor: Option<[f64; 4]>,
 }
 
 impl Coefficients {
     /// The constants of a model's fields.
     pub(crate) fn new(m: &TorsionalModel) -> Coefficients {
-        let c = m.damping_coefficient;
         let motor = match m.drive {
             Drive::Motor { rated_torque, rated_speed, slip } => {
                 let synchronous = rated_speed / (1.0 - slip);
@@ -122,18 +108,10 @@ impl Coefficients {
             }
             _ => None,
         };
-        let friction_acts = match m.friction {
-            FrictionModel::None => false,
-            FrictionModel::Coulomb { mu } => mu != 0.0,
-            _ => true,
-        };
         Coefficients {
             inverse_inertia: [1.0 / m.inertia[0], 1.0 / m.inertia[1]],
-            damping_per_stiffness: c / m.mesh.healthy_mean(),
-            damping_per_pairs: std::array::from_fn(|n| if n == 0 { 0.0 } else { c / n as f64 }),
             natural_frequency: m.natural_frequency(),
             motor,
-            friction_acts,
         }
     }
 }
@@ -177,13 +155,15 @@ pub struct TorsionalModel {
     pub(crate) offsets: Vec<f64>,
     /// Constants of the right-hand side derived from the fields above at construction.
     pub(crate) coefficients: Coefficients,
+    /// The mesh coupling element (its constants from the fields above).
+    pub(crate) element: MeshElement,
     /// Fraction of the angular pitch in double contact (ε_α − 1, for the pulsation).
     pub(crate) duty: f64,
 }
 
 impl TorsionalModel {
     /// Angular resolution of the stiffness's boundaries, BOUNDARY_TOL·φ_p, rad.
-    fn boundary_angle(&self) -> f64 {
+    pub(crate) fn boundary_angle(&self) -> f64 {
         BOUNDARY_TOL * self.mesh.kinematics.angular_pitch
     }
 
@@ -216,21 +196,22 @@ impl TorsionalModel {
     pub fn mesh_state(&self, _t: f64, y: &[f64; 4], ctx: &Context<MeshMode>) -> MeshState {
         let mode = &ctx.mode;
         let f = self.forces(y, ctx.segment.mesh_angle(y[0]), mode, true);
+        let p = &f.pairs;
         let mut contacts = Contacts { len: mode.len, ..Contacts::default() };
-        for (j, p) in mode.pairs().iter().enumerate() {
-            contacts.items[j] = Contact { pair: PairPosition { s: f.s[j], ..p.position }, k: f.k[j] };
+        for (j, pair) in mode.pairs().iter().enumerate() {
+            contacts.items[j] = Contact { pair: PairPosition { s: p.s[j], ..pair.position }, k: p.k[j] };
         }
         MeshState {
             contacts,
             dte: f.dte,
             dte_rate: f.dte_rate,
-            force: f.n,
-            mu: f.mu,
-            sliding_velocity: f.vs,
-            direction: f.lambda,
-            stiffness: f.stiffness,
-            mesh_force: f.mesh_force,
-            friction_torque: f.friction_torque,
+            force: p.n,
+            mu: p.mu,
+            sliding_velocity: p.vs,
+            direction: p.lambda,
+            stiffness: p.stiffness,
+            mesh_force: p.mesh_force,
+            friction_torque: p.friction_torque,
             bearing_torque: f.bearing_torque,
             drive_torque: f.drive_torque,
             load_torque: f.load_torque,
@@ -240,70 +221,21 @@ impl TorsionalModel {
     }
 
     /// The forces at state y with the mesh read at angle θ (clamped into the segment by the
-    /// caller) and the pairs of `mode`: the algebraic part of the right-hand side. With `hold`
-    /// false a sticking pair carries no friction (λ = 0: the A of [`super::sliding`]).
+    /// caller) and the pairs of `mode`: the mesh element's pair forces, the bearing torques and
+    /// the accelerations. With `hold` false a sticking pair carries no friction (λ = 0: the A
+    /// of [`super::sliding`]).
     #[inline(always)]
     fn forces(&self, y: &[f64; 4], theta: f64, mode: &MeshMode, hold: bool) -> Forces {
-        let kin = &self.mesh.kinematics;
         let (dte, dte_rate) = self.dte(y);
-        let contact = mode.contact;
-        let deflection = contact.deflection(dte, self.backlash);
-        let pairs = mode.pairs();
-        let mut out = Forces { dte, dte_rate, ..Forces::default() };
-        for (j, p) in pairs.iter().enumerate() {
-            let s = kin.s_a + kin.rb1 * (theta - p.offset);
-            out.s[j] = s;
-            out.k[j] = self.mesh.stiffness_at(&p.lookup, s);
-        }
-        out.stiffness = out.k[..pairs.len()].iter().sum();
-        let co = &self.coefficients;
-        let (l, omega) = (self.line_of_action, [y[2], y[3]]);
-        let mut mesh_force = 0.0;
-        let (mut tf1, mut tf2) = (0.0, 0.0);
-        let mut sticking = false;
-        for j in 0..pairs.len() {
-            let (sj, kj) = (out.s[j], out.k[j]);
-            let n = if contact.in_contact() {
-                // Pair damping c_j (SPEC §5.1, see `damping::pair_damping`) from the constants.
-                let cj = match self.damping.model {
-                    DampingModel::Proportional => co.damping_per_stiffness * kj,
-                    DampingModel::Constant => co.damping_per_pairs[pairs.len()],
-                };
-                kj * deflection + cj * dte_rate
-            } else {
-                0.0
-            };
-            out.n[j] = n;
-            mesh_force += n;
-            let vs = omega[0] * sj - omega[1] * (l - sj);
-            out.vs[j] = vs;
-            if co.friction_acts {
-                let n_plus = n.max(0.0);
-                let mu = match self.friction {
-                    FrictionModel::Coulomb { mu } => mu,
-                    ref model => film_coefficient(model, &PairContact::new(sj, l, omega, n_plus)),
-                };
-                let lambda = match self.friction_smoothing {
-                    Some(_) => friction_direction(vs, self.friction_smoothing),
-                    None => pairs[j].sliding.direction().unwrap_or_else(|| {
-                        sticking = true;
-                        0.0
-                    }),
-                };
-                out.mu[j] = mu;
-                out.lambda[j] = lambda;
-                let ff = mu * lambda * n_plus;
-                tf1 -= ff * sj;
-                tf2 += ff * (l - sj);
-            }
-        }
-        out.mesh_force = mesh_force;
-        out.friction_torque = [tf1, tf2];
+        let motion = MeshMotion { deflection: dte, deflection_rate: dte_rate, theta, omega: [y[2], y[3]] };
+        let pairs = self.element.pair_forces(&self.mesh, &motion, mode);
+        let mut out = Forces { pairs, dte, dte_rate, ..Forces::default() };
         if let Some(b) = self.bearing {
-            out.bearing_torque = [b.torque(mesh_force, omega[0]), b.torque(mesh_force, omega[1])];
+            let mesh_force = out.pairs.mesh_force;
+            out.bearing_torque = [b.torque(mesh_force, y[2]), b.torque(mesh_force, y[3])];
         }
         self.accelerations(&mut out, y, theta);
-        if sticking && hold {
+        if out.pairs.sticking && hold {
             self.hold_sticking_pairs(&mut out, y, theta, mode);
         }
         out
@@ -314,34 +246,24 @@ impl TorsionalModel {
     /// those pairs.
     #[cold]
     fn hold_sticking_pairs(&self, out: &mut Forces, y: &[f64; 4], theta: f64, mode: &MeshMode) {
-        let l = self.line_of_action;
         for (j, p) in mode.pairs().iter().enumerate() {
             if p.sliding != Sliding::Stick {
                 continue;
             }
             let lambda = self.sliding_rate(out, y, j).stick_direction();
-            out.lambda[j] = lambda;
-            let ff = out.mu[j] * lambda * out.n[j].max(0.0);
-            out.friction_torque[0] -= ff * out.s[j];
-            out.friction_torque[1] += ff * (l - out.s[j]);
+            self.element.hold(&mut out.pairs, j, lambda);
             self.accelerations(out, y, theta);
         }
     }
 
-    /// dv_s/dt = A − λ B of pair j (see [`super::sliding`]) from forces whose accelerations
-    /// leave this pair's friction out: A = ω̇1 s − ω̇2 (L − s) + rb1 ω1 (ω1 + ω2) (the contact
-    /// point moves at ṡ = rb1 ω1), B = μ N⁺ (s²/J1 + (L − s)²/J2) (no s²/J1 with a prescribed
-    /// pinion speed, whose drive absorbs the pinion's torque).
+    /// dv_s/dt = A − λ B of pair j ([`MeshElement::sliding_rate`]) with this model's
+    /// accelerations (no s²/J1 with a prescribed pinion speed, whose drive absorbs the
+    /// pinion's torque).
     fn sliding_rate(&self, out: &Forces, y: &[f64; 4], j: usize) -> SlidingRate {
-        let (l, s) = (self.line_of_action, out.s[j]);
-        let [w1, w2] = [y[2], y[3]];
-        let [a1, a2] = out.acceleration;
         let [inv_j1, inv_j2] = self.coefficients.inverse_inertia;
         let pinion = if self.drive.prescribed_speed().is_some() { 0.0 } else { inv_j1 };
-        SlidingRate {
-            free: a1 * s - a2 * (l - s) + self.mesh.kinematics.rb1 * w1 * (w1 + w2),
-            friction: out.mu[j] * out.n[j].max(0.0) * (s * s * pinion + (l - s) * (l - s) * inv_j2),
-        }
+        let rb1 = self.mesh.kinematics.rb1;
+        self.element.sliding_rate(&out.pairs, j, rb1, [y[2], y[3]], out.acceleration, [pinion, inv_j2])
     }
 
     /// Drive and load torques and the equations of motion (SPEC §5.1).
@@ -350,25 +272,26 @@ impl TorsionalModel {
         let [r1, r2] = self.base_radius;
         let [inv_j1, inv_j2] = self.coefficients.inverse_inertia;
         let [tb1, tb2] = s.bearing_torque;
-        let [tf1, tf2] = s.friction_torque;
+        let [tf1, tf2] = s.pairs.friction_torque;
+        let mesh_force = s.pairs.mesh_force;
         let kin = &self.mesh.kinematics;
         s.load_torque = self.load.torque(y[3]);
         let a1 = if let Some([synchronous, slope, w1, w2]) = self.coefficients.motor {
             // The motor line of `drive::motor_torque` on the rigid-body speed, constants
             // precomputed.
             s.drive_torque = slope * (synchronous - (w1 * y[2] + w2 * y[3]));
-            (s.drive_torque - r1 * s.mesh_force + tf1 - tb1) * inv_j1
+            (s.drive_torque - r1 * mesh_force + tf1 - tb1) * inv_j1
         } else if self.drive.prescribed_speed().is_some() {
-            s.drive_torque = r1 * s.mesh_force - tf1 + tb1;
+            s.drive_torque = r1 * mesh_force - tf1 + tb1;
             0.0
         } else {
             // Discontinuous parts of the drive (the pulsation) at the segment's angle.
             let pulsation_angle =
                 if self.drive.has_pulsation() { theta + 0.5 * self.boundary_angle() } else { y[0] };
             s.drive_torque = self.drive.torque(pulsation_angle, y[2], kin.angular_pitch, self.duty);
-            (s.drive_torque - r1 * s.mesh_force + tf1 - tb1) * inv_j1
+            (s.drive_torque - r1 * mesh_force + tf1 - tb1) * inv_j1
         };
-        let a2 = (r2 * s.mesh_force + tf2 - s.load_torque - tb2) * inv_j2;
+        let a2 = (r2 * mesh_force + tf2 - s.load_torque - tb2) * inv_j2;
         s.acceleration = [a1, a2];
     }
 
@@ -377,15 +300,15 @@ impl TorsionalModel {
     /// or on the back flanks, N⁺ = 0 and the direction does not matter; it is set anew when the
     /// drive flanks meet again).
     #[inline]
-    fn tracks_sliding(&self, mode: &MeshMode) -> bool {
-        self.coefficients.friction_acts
-            && self.friction_smoothing.is_none()
+    pub(crate) fn tracks_sliding(&self, mode: &MeshMode) -> bool {
+        self.element.friction_acts
+            && self.element.friction_smoothing.is_none()
             && mode.contact == ContactMode::Drive
     }
 
     /// v_s = ω1 s − ω2 (L − s) of a pair of the mode at mesh angle θ, m/s.
     #[inline]
-    fn sliding_velocity(&self, y: &[f64; 4], theta: f64, pair: &ModePair) -> f64 {
+    pub(crate) fn sliding_velocity(&self, y: &[f64; 4], theta: f64, pair: &ModePair) -> f64 {
         let kin = &self.mesh.kinematics;
         let s = kin.s_a + kin.rb1 * (theta - pair.offset);
         y[2] * s - y[3] * (self.line_of_action - s)
@@ -499,15 +422,6 @@ impl TorsionalModel {
         }
         (start, end)
     }
-}
-
-/// μ of a pair from a lubricated-contact model (Xu–Kahraman, film shear, ISO/TR 14179), kept out
-/// of line: inlined, the optimiser hoists those models' `log10`/`exp`/`pow` of loop-invariant
-/// inputs above the pair loop and runs them whatever the model (measured: 3 libm calls per
-/// output sample with no friction at all).
-#[inline(never)]
-fn film_coefficient(model: &FrictionModel, pair: &PairContact) -> f64 {
-    model.coefficient(pair)
 }
 
 impl EventSystem<4> for TorsionalModel {

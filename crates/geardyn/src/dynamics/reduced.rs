@@ -10,13 +10,15 @@
 //! Q = T_in/rb1 − T_out/rb2: θ1 = Ω t + Q t²/(2M) + κ (δ − δ0), M = J1/rb1 + J2 rb1/rb2²,
 //! κ = J2/(rb2² M). So for constant torques, no friction and no bearing losses the reduction is
 //! exact and the two models agree on δ to the integrator's tolerance (a test of both).
+//! The pair forces are the mesh element's ([`MeshElement`](super::mesh_element::MeshElement)), as in the 2-DOF model.
 
 use crate::error::{Error, Result};
 use crate::solver::{Context, EventSystem, Segment};
 
 use super::contact::ContactMode;
-use super::damping::pair_damping;
 use super::drive::{Drive, Load};
+use super::mesh_element::MeshMotion;
+use super::mode::MeshMode;
 use super::model::TorsionalModel;
 
 /// The 1-DOF model; state (δ, δ̇).
@@ -76,29 +78,33 @@ impl<'a> ReducedModel<'a> {
     }
 }
 
-impl EventSystem<2> for ReducedModel<'_> {
-    type Mode = ContactMode;
+impl ReducedModel<'_> {
+    /// The mesh mode at state y and time t in `segment` (the pairs there and their stiffness
+    /// lookups; no friction, so how they slide does not matter).
+    fn mode_at(
+        &self,
+        t: f64,
+        y: &[f64; 2],
+        segment: Segment,
+        contact: ContactMode,
+        prev: Option<&MeshMode>,
+    ) -> MeshMode {
+        let angle_state = [self.pinion_angle(t, y[0]), 0.0, 0.0, 0.0];
+        self.full.mode_in(&angle_state, segment, contact, prev)
+    }
+}
 
+impl EventSystem<2> for ReducedModel<'_> {
+    type Mode = MeshMode;
+
+    /// δ̈ = (F − Σ N_j)/m_e with the pair forces of the mesh element ([`MeshElement`](super::mesh_element::MeshElement)).
     #[inline]
-    fn rhs(&self, t: f64, y: &[f64; 2], ctx: &Context<ContactMode>, dy: &mut [f64; 2]) {
+    fn rhs(&self, t: f64, y: &[f64; 2], ctx: &Context<MeshMode>, dy: &mut [f64; 2]) {
         let m = self.full;
         let theta = ctx.segment.mesh_angle(self.pinion_angle(t, y[0]));
-        let contacts = m.mesh.contacts(theta);
-        let mut force = 0.0;
-        if ctx.mode.in_contact() {
-            let f = ctx.mode.deflection(y[0], m.backlash);
-            for c in contacts.as_slice() {
-                let cj = pair_damping(
-                    m.damping.model,
-                    m.damping_coefficient,
-                    c.k,
-                    m.mesh.healthy_mean(),
-                    contacts.len,
-                );
-                force += c.k * f + cj * y[1];
-            }
-        }
-        *dy = [y[1], (self.force - force) / m.reduced_mass];
+        let motion = MeshMotion { deflection: y[0], deflection_rate: y[1], theta, omega: [0.0, 0.0] };
+        let forces = m.element.pair_forces(&m.mesh, &motion, &ctx.mode);
+        *dy = [y[1], (self.force - forces.mesh_force) / m.reduced_mass];
     }
 
     fn mesh_angle(&self, t: f64, y: &[f64; 2]) -> f64 {
@@ -118,16 +124,21 @@ impl EventSystem<2> for ReducedModel<'_> {
         self.full.landing_tolerance()
     }
 
-    fn initial_mode(&self, _t: f64, y: &[f64; 2]) -> ContactMode {
-        ContactMode::of(y[0], self.full.backlash)
+    fn initial_mode(&self, t: f64, y: &[f64; 2]) -> MeshMode {
+        let segment = self.segment(self.pinion_angle(t, y[0]));
+        self.mode_at(t, y, segment, ContactMode::of(y[0], self.full.backlash), None)
     }
 
-    fn mode_margin(&self, _t: f64, y: &[f64; 2], mode: ContactMode) -> f64 {
-        mode.margin(y[0], self.full.backlash)
+    fn enter_segment(&self, t: f64, y: &[f64; 2], segment: &Segment, mode: MeshMode) -> MeshMode {
+        self.mode_at(t, y, *segment, mode.contact, Some(&mode))
     }
 
-    fn next_mode(&self, _t: f64, y: &[f64; 2], mode: ContactMode) -> ContactMode {
-        mode.next(y[0], self.full.backlash)
+    fn mode_margin(&self, _t: f64, y: &[f64; 2], mode: MeshMode) -> f64 {
+        mode.contact.margin(y[0], self.full.backlash)
+    }
+
+    fn next_mode(&self, _t: f64, y: &[f64; 2], mode: MeshMode) -> MeshMode {
+        MeshMode { contact: mode.contact.next(y[0], self.full.backlash), ..mode }
     }
 
     fn time_scale(&self) -> f64 {

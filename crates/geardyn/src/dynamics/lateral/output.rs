@@ -1,0 +1,138 @@
+//! Samples of the coupled model (SPEC §5.2 outputs) and its run.
+
+use crate::error::Result;
+use crate::mesh::{PairPosition, MAX_PAIRS};
+use crate::solver::{integrate, Context, SolverStats};
+use crate::stiffness::{Contact, Contacts};
+
+use super::bearing::to_housing;
+use super::CoupledModel;
+use crate::dynamics::mode::MeshMode;
+use crate::dynamics::{MeshState, RunOptions, Sample};
+
+/// One output sample of the coupled model: the torsional channels (`base`, with `dte` =
+/// rb1 θ1 − rb2 θ2 − e as in SPEC §5.1) and the added ones of SPEC §5.2. Lateral channels are
+/// 0 without bearings, drive-line channels NaN without a drive line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CoupledSample {
+    /// t, θ, ω, the mesh state (forces, friction, accelerations of the wheels), per-slot channels.
+    pub base: Sample,
+    /// x1, y1, x2, y2 (`x1_m, y1_m, x2_m, y2_m`), m.
+    pub lateral: [f64; 4],
+    /// Mesh deflection δ = rb1 θ1 − rb2 θ2 + y1 − y2 − e (`mesh_deflection_m`), m.
+    pub mesh_deflection: f64,
+    /// δ̇, m/s.
+    pub mesh_deflection_rate: f64,
+    /// Bearing forces on the wheels in the housing frame [[h1, v1], [h2, v2]]
+    /// (`bearing_force1_h_n` …), N.
+    pub bearing_force: [[f64; 2]; 2],
+    /// Wheel-centre accelerations in the housing frame [[h1, v1], [h2, v2]] (`acc1_h_m_s2` …):
+    /// what an accelerometer on a rigid bearing housing sees, m/s².
+    pub acceleration: [[f64; 2]; 2],
+    /// θ_m, θ_l (`theta_motor_rad`, `theta_load_rad`), rad.
+    pub driveline_angle: [f64; 2],
+    /// Input and output shaft torques, N m (NaN without a drive line).
+    pub shaft_torque: [f64; 2],
+}
+
+impl CoupledModel {
+    /// The output sample at (t, y) in a step's context.
+    pub fn sample(&self, t: f64, y: &[f64], ctx: &Context<MeshMode>) -> CoupledSample {
+        let lay = &self.layout;
+        let rot = self.rotations(y);
+        let mode = &ctx.mode;
+        let f = self.forces(y, ctx.segment.mesh_angle(rot[0]), mode, true);
+        let p = &f.pairs;
+        let [i1, i2] = lay.theta;
+        let mut contacts = Contacts { len: mode.len, ..Contacts::default() };
+        let (mut mu_slot, mut sliding_slot, mut force_slot) =
+            ([0.0; MAX_PAIRS], [f64::NAN; MAX_PAIRS], [0.0; MAX_PAIRS]);
+        for (j, pair) in mode.pairs().iter().enumerate() {
+            contacts.items[j] = Contact { pair: PairPosition { s: p.s[j], ..pair.position }, k: p.k[j] };
+            let slot = pair.position.slot;
+            (mu_slot[slot], sliding_slot[slot], force_slot[slot]) = (p.mu[j], p.vs[j], p.n[j]);
+        }
+        let mesh = MeshState {
+            contacts,
+            dte: f.dte[0],
+            dte_rate: f.dte[1],
+            force: p.n,
+            mu: p.mu,
+            sliding_velocity: p.vs,
+            direction: p.lambda,
+            stiffness: p.stiffness,
+            mesh_force: p.mesh_force,
+            friction_torque: p.friction_torque,
+            bearing_torque: f.bearing_torque,
+            drive_torque: f.drive_torque,
+            load_torque: f.load_torque,
+            acceleration: [f.acceleration[i1], f.acceleration[i2]],
+            mode: mode.contact,
+        };
+        let base = Sample {
+            t,
+            theta: [rot[0], rot[1]],
+            omega: [rot[2], rot[3]],
+            mesh,
+            mu_slot,
+            sliding_slot,
+            force_slot,
+        };
+        let mut out = CoupledSample {
+            base,
+            lateral: [0.0; 4],
+            mesh_deflection: f.deflection[0],
+            mesh_deflection_rate: f.deflection[1],
+            bearing_force: [[0.0; 2]; 2],
+            acceleration: [[0.0; 2]; 2],
+            driveline_angle: [f64::NAN; 2],
+            shaft_torque: [f64::NAN; 2],
+        };
+        if let (Some(idx), Some(lat)) = (lay.lateral, &self.lateral) {
+            out.lateral = idx.map(|i| y[i]);
+            for w in 0..2 {
+                let (ix, iy) = (idx[2 * w], idx[2 * w + 1]);
+                out.bearing_force[w] = to_housing(f.bearing_force[w], lat.orientation_sin_cos);
+                out.acceleration[w] =
+                    to_housing([f.acceleration[ix], f.acceleration[iy]], lat.orientation_sin_cos);
+            }
+        }
+        if let Some([im, il]) = lay.driveline {
+            out.driveline_angle = [y[im], y[il]];
+            out.shaft_torque = f.shaft_torque;
+        }
+        out
+    }
+
+    /// Runs the model from its static equilibrium ([`CoupledModel::initial_state`]) at t = 0
+    /// through the settling time and calls `sink` with every output sample.
+    pub fn simulate(&self, run: &RunOptions, sink: impl FnMut(&CoupledSample)) -> Result<SolverStats> {
+        simulate_coupled(self, run, sink)
+    }
+}
+
+/// [`CoupledModel::simulate`]: the solver is generic over the state size, so the layout's size
+/// (4, 8, 12 or 16 states) picks the instance.
+pub fn simulate_coupled(
+    model: &CoupledModel,
+    run: &RunOptions,
+    mut sink: impl FnMut(&CoupledSample),
+) -> Result<SolverStats> {
+    let grid = run.grid()?;
+    let mut sample = |t: f64, y: &[f64], ctx: &Context<MeshMode>| sink(&model.sample(t, y, ctx));
+    match model.layout.states() {
+        4 => integrate::<_, _, 4>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
+            sample(t, y, c)
+        }),
+        8 => integrate::<_, _, 8>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
+            sample(t, y, c)
+        }),
+        12 => integrate::<_, _, 12>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
+            sample(t, y, c)
+        }),
+        16 => integrate::<_, _, 16>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
+            sample(t, y, c)
+        }),
+        other => unreachable!("no layout has {other} states"),
+    }
+}
