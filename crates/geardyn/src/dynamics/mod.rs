@@ -26,7 +26,10 @@ use crate::stiffness::MeshStiffness;
 pub use contact::ContactMode;
 pub use damping::{Damping, DampingModel};
 pub use drive::{Drive, Load, Ripple};
-pub use lateral::{BearingSupport, CoupledModel, CoupledOptions, CoupledSample, DriveLine, LateralOptions};
+pub use lateral::{
+    BearingSupport, CoupledModel, CoupledOptions, CoupledSample, DriveLine, LateralOptions, ModeStiffness,
+    Modes,
+};
 pub use mesh_element::{MeshElement, MeshMotion, PairForces};
 pub use mode::{MeshMode, ModePair, Sliding};
 pub use model::{MeshState, TorsionalModel};

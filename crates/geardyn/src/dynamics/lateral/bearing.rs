@@ -125,7 +125,7 @@ mod tests {
         assert!((k[0] + k[2] - 7e8).abs() < 1e-3);
         assert!(((k[0] * k[2] - k[1] * k[1]) / 1e16 - 10.0).abs() < 1e-9);
         // The force −K u, turned to the housing, is −diag(k_h, k_v) of the turned u.
-        let (u, phi) = ([1e-6, -2e-6], 0.37);
+        let (u, phi): ([f64; 2], f64) = ([1e-6, -2e-6], 0.37);
         let f = [-(k[0] * u[0] + k[1] * u[1]), -(k[1] * u[0] + k[2] * u[1])];
         let (fh, uh) = (to_housing(f, phi.sin_cos()), to_housing(u, phi.sin_cos()));
         assert!((fh[0] + 2e8 * uh[0]).abs() < 1e-9 && (fh[1] + 5e8 * uh[1]).abs() < 1e-9);

@@ -25,6 +25,8 @@
 
 pub mod bearing;
 pub mod driveline;
+pub mod energy;
+pub mod modes;
 mod output;
 mod rhs;
 
@@ -33,12 +35,13 @@ use crate::geometry::Geometry;
 
 pub use bearing::BearingSupport;
 pub use driveline::DriveLine;
+pub use modes::{ModeStiffness, Modes};
 pub use output::{simulate_coupled, CoupledSample};
 
 use super::model::TorsionalModel;
 
 /// The lateral degrees of freedom: bearings of both wheels and the frame.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LateralOptions {
     /// Bearing supports of pinion and gear.
     pub bearings: [BearingSupport; 2],
@@ -48,12 +51,6 @@ pub struct LateralOptions {
     /// Wheel masses m1, m2, kg. Default `None`: the blanks' masses of the geometry (SPEC §2).
     /// Range: finite, > 0.
     pub mass: Option<[f64; 2]>,
-}
-
-impl Default for LateralOptions {
-    fn default() -> Self {
-        LateralOptions { bearings: [BearingSupport::default(); 2], orientation: None, mass: None }
-    }
 }
 
 impl LateralOptions {
