@@ -3,7 +3,8 @@
 //! snake_case with the unit as suffix; per pair slot i (engagement number mod ⌈ε_α⌉) three
 //! channels follow the fixed ones.
 
-use geardyn::dynamics::{ContactMode, Sample};
+use geardyn::dynamics::lateral::Layout;
+use geardyn::dynamics::{ContactMode, CoupledSample, Sample};
 use serde::Serialize;
 
 /// One channel: its column name and its SI unit.
@@ -60,6 +61,77 @@ pub fn channels(slots: usize) -> Vec<Channel> {
         })
     });
     fixed.chain(slot).collect()
+}
+
+/// The channels the lateral-torsional model adds after the slot channels (SPEC §5.2).
+pub const LATERAL_CHANNELS: &[(&str, &str, &str)] = &[
+    ("x1_m", "m", "pinion centre off the line of action (where flank friction acts)"),
+    ("y1_m", "m", "pinion centre along the line of action"),
+    ("x2_m", "m", "gear centre off the line of action"),
+    ("y2_m", "m", "gear centre along the line of action"),
+    ("bearing_force1_h_n", "N", "bearing force on the pinion, horizontal"),
+    ("bearing_force1_v_n", "N", "bearing force on the pinion, vertical"),
+    ("bearing_force2_h_n", "N", "bearing force on the gear, horizontal"),
+    ("bearing_force2_v_n", "N", "bearing force on the gear, vertical"),
+    ("acc1_h_m_s2", "m/s^2", "pinion centre acceleration, horizontal (a rigid housing's accelerometer)"),
+    ("acc1_v_m_s2", "m/s^2", "pinion centre acceleration, vertical"),
+    ("acc2_h_m_s2", "m/s^2", "gear centre acceleration, horizontal"),
+    ("acc2_v_m_s2", "m/s^2", "gear centre acceleration, vertical"),
+];
+
+/// The mesh deflection channel of every coupled model.
+pub const DEFLECTION_CHANNEL: (&str, &str, &str) =
+    ("mesh_deflection_m", "m", "mesh deflection rb1 θ1 − rb2 θ2 + y1 − y2 − e");
+
+/// The drive-line channels.
+pub const DRIVELINE_CHANNELS: &[(&str, &str, &str)] = &[
+    ("theta_motor_rad", "rad", "motor angle, in the pinion's sense"),
+    ("theta_load_rad", "rad", "load angle, in the gear's sense"),
+];
+
+/// The channels of a run: [`channels`] and, for a coupled model of `layout`, the mesh
+/// deflection, the lateral and the drive-line channels.
+pub fn channels_for(slots: usize, layout: Option<Layout>) -> Vec<Channel> {
+    let mut out = channels(slots);
+    let Some(layout) = layout else { return out };
+    let mut extra = vec![DEFLECTION_CHANNEL];
+    if layout.lateral.is_some() {
+        extra.extend_from_slice(LATERAL_CHANNELS);
+    }
+    if layout.driveline.is_some() {
+        extra.extend_from_slice(DRIVELINE_CHANNELS);
+    }
+    out.extend(extra.into_iter().map(|(name, unit, description)| Channel {
+        name: name.to_string(),
+        unit,
+        description,
+    }));
+    out
+}
+
+/// The values of one row in the order of [`channels_for`].
+pub fn coupled_row(s: &CoupledSample, slots: usize, layout: Option<Layout>, out: &mut Vec<f64>) {
+    row(&s.base, slots, out);
+    let Some(layout) = layout else { return };
+    out.push(s.mesh_deflection);
+    if layout.lateral.is_some() {
+        out.extend_from_slice(&s.lateral);
+        out.extend_from_slice(&[
+            s.bearing_force[0][0],
+            s.bearing_force[0][1],
+            s.bearing_force[1][0],
+            s.bearing_force[1][1],
+        ]);
+        out.extend_from_slice(&[
+            s.acceleration[0][0],
+            s.acceleration[0][1],
+            s.acceleration[1][0],
+            s.acceleration[1][1],
+        ]);
+    }
+    if layout.driveline.is_some() {
+        out.extend_from_slice(&s.driveline_angle);
+    }
 }
 
 /// Column names for a mesh with `slots` pair slots.

@@ -32,6 +32,7 @@
 
 pub mod analysis;
 pub mod channels;
+pub mod coupled;
 pub mod dynamics;
 pub mod error;
 pub mod friction;

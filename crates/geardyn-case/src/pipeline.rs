@@ -1,11 +1,12 @@
 //! Case → model: the geometry, the mesh stiffness, the dynamic model and the run options of a
 //! case, built once ([`prepare`]) and then run ([`crate::run`]) as often as wanted.
 
-use geardyn::dynamics::{DynamicsOptions, RunOptions, TorsionalModel};
+use geardyn::dynamics::{CoupledModel, CoupledSample, DynamicsOptions, RunOptions, TorsionalModel};
 use geardyn::geometry::mesh_frequency;
 use geardyn::{Geometry, MeshStiffness, StiffnessOptions, WheelId};
 
-use crate::channels::{channels, Channel};
+use crate::channels::{channels_for, coupled_row, Channel};
+use crate::coupled::coupled_options;
 use crate::dynamics::dynamics_options;
 use crate::error::{CaseError, CaseResult};
 use crate::geometry::build_geometry;
@@ -21,8 +22,11 @@ pub struct Prepared {
     pub case: Case,
     /// The geometry.
     pub geometry: Geometry,
-    /// The model.
+    /// The model (the torsional one; with bearings or a drive line also the part of `coupled`).
     pub model: TorsionalModel,
+    /// The lateral-torsional and/or drive-line assembly of `model` (SPEC §5.2), when the case
+    /// has one; it is what runs then.
+    pub coupled: Option<CoupledModel>,
     /// Duration, sampling, solver.
     pub run: RunOptions,
     /// Pinion teeth with a fault (for plot markers and the TSA's faulty tooth).
@@ -59,13 +63,25 @@ pub fn prepare_with(loaded: &LoadedCase, geometry: Geometry) -> CaseResult<Prepa
         natural_frequency: model.natural_frequency() / std::f64::consts::TAU,
     };
     let run = run_options(&case.simulation, &ctx)?;
-    Ok(Prepared { case: case.clone(), geometry, model, run, faulty_pinion_teeth, stiffness })
+    let coupled = match coupled_options(case)? {
+        Some(o) => Some(
+            CoupledModel::new(&geometry, model.clone(), &o)
+                .map_err(CaseError::model("the lateral-torsional model"))?,
+        ),
+        None => None,
+    };
+    Ok(Prepared { case: case.clone(), geometry, model, coupled, run, faulty_pinion_teeth, stiffness })
 }
 
 impl Prepared {
     /// The channels (time-series columns) of the run, in order.
     pub fn channels(&self) -> Vec<Channel> {
-        channels(self.model.mesh.kinematics.slots)
+        channels_for(self.model.mesh.kinematics.slots, self.coupled.as_ref().map(|c| c.layout))
+    }
+
+    /// The values of one sample, in the order of [`Prepared::channels`].
+    pub fn row(&self, s: &CoupledSample, out: &mut Vec<f64>) {
+        coupled_row(s, self.model.mesh.kinematics.slots, self.coupled.as_ref().map(|c| c.layout), out)
     }
 
     /// The number of output samples the run writes.

@@ -4,16 +4,18 @@
 //! signal analysis. Statistics are accumulated while the samples stream past, so a run's memory
 //! does not grow with its duration unless the observer keeps the samples.
 
-use geardyn::dynamics::{simulate as integrate_model, Sample};
+use geardyn::dynamics::{simulate as integrate_model, CoupledSample, Sample};
 use geardyn::solver::{Method, SolverStats};
 
 use crate::analysis::{analyzer_for, RunAnalysis};
-use crate::channels::{row, Channel};
+use crate::channels::Channel;
 use crate::error::{CaseError, CaseResult};
 use crate::geometry::GeometryReport;
 use crate::pipeline::Prepared;
 use crate::stiffness_report::{default_revolutions, StiffnessReport};
-use crate::summary::{DteStats, ForceStats, RunReport, Running, SolverReport, Summary};
+use crate::summary::{
+    BearingForceStats, DteStats, ForceStats, RunReport, Running, SolverReport, Summary, WheelForce,
+};
 
 /// A finished run: its summary and its signal analysis.
 #[derive(Debug)]
@@ -48,19 +50,28 @@ pub fn simulate(p: &Prepared) -> CaseResult<Run> {
     })
 }
 
-/// Runs a prepared case, handing every output sample (uniform in time) to `observe` in order.
-/// After the observer's first error no more samples are handed to it, and that error is
-/// returned when the integration ends.
+/// Running statistics of the coupled model's added outputs.
+#[derive(Default)]
+struct CoupledStats {
+    deflection: Running,
+    bearing: [Running; 2],
+}
+
+/// Runs a prepared case, handing every output sample (uniform in time) to `observe` in order
+/// (a torsional run's samples as [`CoupledSample::from_torsional`]; [`Prepared::row`] gives the
+/// values of the channels). After the observer's first error no more samples are handed to it,
+/// and that error is returned when the integration ends.
 pub fn simulate_observed<E>(
     p: &Prepared,
-    mut observe: impl FnMut(&Sample) -> Result<(), E>,
+    mut observe: impl FnMut(&CoupledSample) -> Result<(), E>,
 ) -> Result<Run, RunError<E>> {
     let count = p.sample_count()?;
     let mut analyzer = analyzer_for(&p.case, p, usize::try_from(count).unwrap_or(0))?;
     let (mut dte, mut force) = (Running::default(), Running::default());
+    let mut coupled = CoupledStats::default();
     let mut failure: Option<E> = None;
     let mut written = 0u64;
-    let sink = |s: &Sample| {
+    let mut sink = |s: &CoupledSample| {
         if failure.is_some() {
             return;
         }
@@ -68,17 +79,35 @@ pub fn simulate_observed<E>(
             failure = Some(e);
             return;
         }
-        dte.push(s.mesh.dte);
-        force.push(s.mesh.mesh_force);
-        analyzer.push_sample(s);
+        dte.push(s.base.mesh.dte);
+        force.push(s.base.mesh.mesh_force);
+        coupled.deflection.push(s.mesh_deflection);
+        for (r, f) in coupled.bearing.iter_mut().zip(s.bearing_force) {
+            r.push(f[0].hypot(f[1]));
+        }
+        analyzer.push_sample(&s.base);
         written += 1;
     };
-    let stats = integrate_model(&p.model, &p.run, sink).map_err(CaseError::model("the simulation"))?;
+    let stats = match &p.coupled {
+        Some(c) => c.simulate(&p.run, sink),
+        None => integrate_model(&p.model, &p.run, |s: &Sample| sink(&CoupledSample::from_torsional(*s))),
+    }
+    .map_err(CaseError::model("the simulation"))?;
     if let Some(e) = failure {
         return Err(RunError::Observer(e));
     }
     let analysis = analyzer.finish();
-    let summary = make_summary(p, stats, &dte, &force, written, &analysis);
+    let mut summary = make_summary(p, stats, &dte, &force, written, &analysis);
+    if let Some(c) = &p.coupled {
+        summary.mesh_deflection_m = Some(DteStats::from(&coupled.deflection));
+        if c.layout.lateral.is_some() {
+            let wheel = |r: &Running| WheelForce { mean: r.mean(), max: r.max() };
+            summary.bearing_force_n = Some(BearingForceStats {
+                pinion: wheel(&coupled.bearing[0]),
+                gear: wheel(&coupled.bearing[1]),
+            });
+        }
+    }
     Ok(Run { summary, analysis })
 }
 
@@ -101,12 +130,11 @@ impl Recording {
 /// Runs a prepared case and keeps every channel in memory.
 pub fn simulate_recorded(p: &Prepared) -> CaseResult<(Run, Recording)> {
     let channels = p.channels();
-    let slots = p.model.mesh.kinematics.slots;
     let capacity = usize::try_from(p.sample_count()?).unwrap_or(0);
     let mut data: Vec<Vec<f64>> = channels.iter().map(|_| Vec::with_capacity(capacity)).collect();
     let mut values = Vec::with_capacity(channels.len());
     let run = simulate_observed(p, |s| {
-        row(s, slots, &mut values);
+        p.row(s, &mut values);
         for (column, v) in data.iter_mut().zip(&values) {
             column.push(*v);
         }
@@ -145,6 +173,8 @@ fn make_summary(
         dte_m: DteStats::from(dte),
         mesh_force_n: ForceStats { mean: force.mean(), max: force.max(), min: force.min(), static_force },
         dynamic_factor: force.max() / static_force,
+        mesh_deflection_m: None,
+        bearing_force_n: None,
         indicators: analysis.indicators,
         analysis: Some(analysis.summary.clone()),
         run: RunReport {

@@ -54,6 +54,49 @@ pub struct Case {
     /// The vibration analysis `simulate` runs on the written record (`summary.json` indicators).
     #[serde(default)]
     pub analysis: AnalysisSection,
+    /// Which dynamic model (SPEC §5.2): torsional (default) or lateral-torsional.
+    #[serde(default)]
+    pub model: ModelSection,
+    /// Motor and load inertias on torsional shafts (SPEC §5.2); absent: none.
+    #[serde(default)]
+    pub driveline: Option<DrivelineSection>,
+}
+
+/// `[model]`: the dynamic model (SPEC §5.2).
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ModelSection {
+    /// `torsional` (default, SPEC §5.1) or `lateral_torsional` (bearings, SPEC §5.2).
+    pub kind: ModelKindName,
+}
+
+/// Names of the dynamic models.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModelKindName {
+    /// The 2-DOF torsional model (rigid bearings).
+    #[default]
+    Torsional,
+    /// q = (x1, y1, θ1, x2, y2, θ2) on bearings.
+    LateralTorsional,
+}
+
+/// `[driveline]` (SPEC §5.2): every key optional, defaults of `geardyn::dynamics::DriveLine`.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DrivelineSection {
+    /// Motor rotor inertia, kg m². Default 5e-3.
+    pub motor_inertia_kgm2: Option<f64>,
+    /// Input shaft torsional stiffness, N m/rad. Default 1e4.
+    pub input_shaft_stiffness_nm_per_rad: Option<f64>,
+    /// Input shaft torsional damping, N m s/rad. Default 1.
+    pub input_shaft_damping_nm_s_per_rad: Option<f64>,
+    /// Load inertia, kg m². Default 2e-2.
+    pub load_inertia_kgm2: Option<f64>,
+    /// Output shaft torsional stiffness, N m/rad. Default 3e4.
+    pub output_shaft_stiffness_nm_per_rad: Option<f64>,
+    /// Output shaft torsional damping, N m s/rad. Default 2.
+    pub output_shaft_damping_nm_s_per_rad: Option<f64>,
 }
 
 /// `[pair]`: data common to both wheels.
@@ -72,6 +115,9 @@ pub struct PairSection {
     pub rack_tip_radius_coef: f64,
     /// Total backlash along the line of action, mm. Default 0.
     pub backlash_mm: f64,
+    /// Angle of the line of action from the horizontal, degrees (lateral-torsional model).
+    /// Default: the centres on a horizontal line, the working pressure angle α_w.
+    pub orientation_deg: Option<f64>,
 }
 
 impl Default for PairSection {
@@ -84,6 +130,7 @@ impl Default for PairSection {
             dedendum_coef: rack.dedendum_coef,
             rack_tip_radius_coef: rack.tip_radius_coef,
             backlash_mm: 0.0,
+            orientation_deg: None,
         }
     }
 }
@@ -108,6 +155,21 @@ pub struct WheelSection {
     pub density_kg_m3: f64,
     /// Explicit polar moment of inertia, kg m² (overrides `[inertia] method`).
     pub inertia_kgm2: Option<f64>,
+    /// Mass for the lateral motion, kg. Default: the blank's (SPEC §2).
+    pub mass_kg: Option<f64>,
+    /// Isotropic bearing stiffness of the wheel's shaft, N/m (lateral-torsional model).
+    /// Default 3e8 (two ball bearings).
+    pub bearing_stiffness_n_per_m: Option<f64>,
+    /// Horizontal bearing stiffness, N/m (instead of the isotropic key).
+    pub bearing_stiffness_h_n_per_m: Option<f64>,
+    /// Vertical bearing stiffness, N/m (instead of the isotropic key).
+    pub bearing_stiffness_v_n_per_m: Option<f64>,
+    /// Isotropic bearing damping, N s/m. Default 2000.
+    pub bearing_damping_n_s_per_m: Option<f64>,
+    /// Horizontal bearing damping, N s/m.
+    pub bearing_damping_h_n_s_per_m: Option<f64>,
+    /// Vertical bearing damping, N s/m.
+    pub bearing_damping_v_n_s_per_m: Option<f64>,
 }
 
 impl Default for WheelSection {
@@ -122,6 +184,13 @@ impl Default for WheelSection {
             poisson_ratio: w.poisson_ratio,
             density_kg_m3: w.density,
             inertia_kgm2: None,
+            mass_kg: None,
+            bearing_stiffness_n_per_m: None,
+            bearing_stiffness_h_n_per_m: None,
+            bearing_stiffness_v_n_per_m: None,
+            bearing_damping_n_s_per_m: None,
+            bearing_damping_h_n_s_per_m: None,
+            bearing_damping_v_n_s_per_m: None,
         }
     }
 }

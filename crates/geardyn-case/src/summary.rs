@@ -92,6 +92,24 @@ pub struct ForceStats {
     pub static_force: f64,
 }
 
+/// `bearing_force_n` of the summary: |F_b| of each wheel's bearings, N.
+#[derive(Debug, Clone, Serialize)]
+pub struct BearingForceStats {
+    /// Pinion bearings.
+    pub pinion: WheelForce,
+    /// Gear bearings.
+    pub gear: WheelForce,
+}
+
+/// Mean and largest force of one wheel's bearings, N.
+#[derive(Debug, Clone, Serialize)]
+pub struct WheelForce {
+    /// Mean |F_b|.
+    pub mean: f64,
+    /// Largest |F_b|.
+    pub max: f64,
+}
+
 /// The `solver` object: SPEC §7 keys plus the method and its settings.
 #[derive(Debug, Clone, Serialize)]
 pub struct SolverReport {
@@ -145,6 +163,12 @@ pub struct Summary {
     pub mesh_force_n: ForceStats,
     /// max(F)/F_static.
     pub dynamic_factor: f64,
+    /// Mesh deflection δ statistics (coupled models, SPEC §5.2), m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mesh_deflection_m: Option<DteStats>,
+    /// Bearing force magnitude statistics per wheel (lateral-torsional model), N.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bearing_force_n: Option<BearingForceStats>,
     /// Signal indicators of the analysed signal (issue 6).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub indicators: Option<Indicators>,

@@ -5,12 +5,19 @@
 //! one right-hand-side call of the square-wave and of the comparison case.
 //! `cargo bench -p geardyn --bench dynamics`; the ns per RHS call of a whole run (run time /
 //! RHS calls from the solver statistics, so including the integrator, the events and the
-//! 100 000 output samples) is printed once per case.
+//! 100 000 output samples) is printed once per case. The lateral-torsional paper case
+//! (`lateral_*`, issue 12) is the healthy square-wave case on isotropic bearings of 3e8 N/m and
+//! 2000 N s/m per wheel (two deep-groove ball bearings of a 25–35 mm shaft at 1–2 kN: 1e8–3e8 N/m
+//! each, Harris & Kotzalas 2006, see `dynamics::lateral::bearing`), 12 states; `lateral_rhs_call`
+//! its right-hand side at the same state as `rhs_call`.
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use geardyn::dynamics::{simulate, DynamicsOptions, RunOptions, TorsionalModel};
+use geardyn::dynamics::{
+    simulate, BearingSupport, CoupledModel, CoupledOptions, DynamicsOptions, LateralOptions, RunOptions,
+    TorsionalModel,
+};
 use geardyn::friction::FrictionModel;
 use geardyn::solver::{Context, EventSystem, Method, SolverOptions};
 use geardyn::{Fault, GearPair, Geometry, MeshStiffness, StiffnessModel, StiffnessOptions, WheelId};
@@ -37,6 +44,15 @@ fn paper_model(fraction: f64, pe: bool, mu: f64) -> TorsionalModel {
         dynamics.friction = FrictionModel::Coulomb { mu };
     }
     TorsionalModel::new(&g, mesh, &dynamics).unwrap()
+}
+
+/// The paper case (square wave, healthy, no friction) on bearings of 3e8 N/m, 2000 N s/m.
+fn lateral_model() -> CoupledModel {
+    let g = Geometry::new(&GearPair::seed_table1()).unwrap();
+    let bearing = BearingSupport::isotropic(3e8, 2000.0);
+    let lateral = LateralOptions { bearings: [bearing; 2], ..LateralOptions::default() };
+    let options = CoupledOptions { lateral: Some(lateral), driveline: None };
+    CoupledModel::new(&g, paper_model(0.0, false, 0.0), &options).unwrap()
 }
 
 fn run(method: Method) -> RunOptions {
@@ -74,6 +90,21 @@ fn one_second(c: &mut Criterion) {
             })
         });
     }
+    let (model, options) = (lateral_model(), run(dopri));
+    let start = std::time::Instant::now();
+    let stats = model.simulate(&options, |s| {
+        black_box(s);
+    });
+    let stats = stats.unwrap();
+    let ns = start.elapsed().as_secs_f64() * 1e9 / stats.rhs_calls as f64;
+    eprintln!("lateral_healthy_dopri5: {stats}; {ns:.1} ns per RHS call including output");
+    group.bench_function("lateral_healthy_dopri5", |b| {
+        b.iter(|| {
+            model.simulate(&options, |s| {
+                black_box(s);
+            })
+        })
+    });
     group.finish();
 }
 
@@ -95,5 +126,22 @@ fn one_rhs(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, one_second, one_rhs);
+fn one_lateral_rhs(c: &mut Criterion) {
+    let model = lateral_model();
+    let mut y: [f64; 12] = model.initial_array();
+    y[2] = 0.1; // θ1 = 0.1 rad: double contact, as `rhs_call`
+    let ctx = Context {
+        segment: EventSystem::<12>::segment(&model, 0.1),
+        mode: EventSystem::<12>::initial_mode(&model, 0.0, &y),
+    };
+    let mut dy = [0.0; 12];
+    c.bench_function("lateral_rhs_call", |b| {
+        b.iter(|| {
+            model.rhs(0.0, black_box(&y), &ctx, &mut dy);
+            black_box(dy)
+        })
+    });
+}
+
+criterion_group!(benches, one_second, one_rhs, one_lateral_rhs);
 criterion_main!(benches);

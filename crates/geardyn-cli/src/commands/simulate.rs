@@ -6,8 +6,7 @@
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
-use geardyn::dynamics::Sample;
-use geardyn_case::channels::row;
+use geardyn::dynamics::CoupledSample;
 use geardyn_case::{prepare, simulate_observed, Prepared, Run, RunError, Summary};
 
 use crate::error::{CliError, CliResult};
@@ -90,7 +89,6 @@ fn indicator_line(summary: &Summary) -> String {
 /// Runs the case with the time series streamed to its files (an observer of the library's run),
 /// then writes the summary and, when asked, the plots.
 fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
-    let slots = p.model.mesh.kinematics.slots;
     let names: Vec<String> = p.channels().into_iter().map(|c| c.name).collect();
     let count = p.sample_count()?;
     let mut csv = CsvWriter::create(&args.out.join("timeseries.csv"), &names)?;
@@ -102,14 +100,14 @@ fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
     let mut plot = Traces::default();
     let mut values = Vec::with_capacity(names.len());
     let mut written = 0u64;
-    let observe = |s: &Sample| -> CliResult<()> {
-        row(s, slots, &mut values);
+    let observe = |s: &CoupledSample| -> CliResult<()> {
+        p.row(s, &mut values);
         csv.write(&values)?;
         if let Some(n) = npy.as_mut() {
             n.write(&values)?;
         }
         if args.plot {
-            plot.push(s);
+            plot.push(&s.base);
         }
         written += 1;
         if let Some(bar) = &progress {

@@ -35,6 +35,23 @@ pub struct CoupledSample {
     pub shaft_torque: [f64; 2],
 }
 
+impl CoupledSample {
+    /// A torsional model's sample as a coupled one: δ = DTE, no lateral motion (rigid
+    /// bearings), no drive line.
+    pub fn from_torsional(base: Sample) -> CoupledSample {
+        CoupledSample {
+            base,
+            lateral: [0.0; 4],
+            mesh_deflection: base.mesh.dte,
+            mesh_deflection_rate: base.mesh.dte_rate,
+            bearing_force: [[0.0; 2]; 2],
+            acceleration: [[0.0; 2]; 2],
+            driveline_angle: [f64::NAN; 2],
+            shaft_torque: [f64::NAN; 2],
+        }
+    }
+}
+
 impl CoupledModel {
     /// The output sample at (t, y) in a step's context.
     pub fn sample(&self, t: f64, y: &[f64], ctx: &Context<MeshMode>) -> CoupledSample {
