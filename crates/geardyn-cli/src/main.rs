@@ -44,6 +44,21 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Natural frequencies, mode shapes and mesh strain energy fractions of the linear model
+    /// (SPEC §5.2), with the interference diagram.
+    Modes {
+        #[command(flatten)]
+        case: CaseArgs,
+        /// Print JSON (SPEC §5.2 keys) instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Linearise with the mesh stiffness at this pinion angle, degrees (default: the mean).
+        #[arg(long, value_name = "A")]
+        angle_deg: Option<f64>,
+        /// Plot the interference diagram (PNG or SVG by extension).
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        plot: Option<PathBuf>,
+    },
     /// Mesh stiffness over a pinion revolution: statistics, ISO 6336 and Hertz references,
     /// CSV, plot, crack table.
     Stiffness {
@@ -162,6 +177,9 @@ fn run(cli: Cli) -> CliResult<()> {
             &sweep::SweepOptions { case: case.case, overrides: case.set, varies: vary, out, jobs, shard },
             plot.as_deref(),
         ),
+        Command::Modes { case, json, angle_deg, plot } => {
+            commands::modes::run(&case.case, &case.set, json, angle_deg, plot.as_deref())
+        }
         Command::Examples { name } => commands::examples::run(name.as_deref()),
         Command::Friction { case, plot, out, json } => commands::friction::run(
             &case.case,

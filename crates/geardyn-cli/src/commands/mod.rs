@@ -5,6 +5,7 @@ pub mod compare;
 pub mod examples;
 pub mod friction;
 pub mod geometry;
+pub mod modes;
 pub mod simulate;
 pub mod stiffness;
 pub mod sweep;

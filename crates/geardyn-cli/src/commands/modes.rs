@@ -1,0 +1,103 @@
+//! `geardyn modes CASE [--json] [--angle-deg A] [--plot F.png]` (SPEC §5.2): natural frequencies,
+//! mode shapes and mesh strain energy fractions of the linear model, and the interference
+//! diagram (mesh harmonics n·z1·n1 against the pinion speed, crossing the natural frequencies).
+
+use std::path::Path;
+
+use geardyn_case::{modes_report, ModesReport};
+
+use crate::error::CliResult;
+use crate::output::print_stdout;
+use crate::plot::{save, Figure, Panel, Series};
+
+/// Mesh harmonics drawn in the interference diagram.
+const HARMONICS: u32 = 3;
+
+/// Prints the modes as a table or JSON and draws the diagram when asked.
+pub fn run(
+    path: &Path,
+    overrides: &[String],
+    json: bool,
+    angle_deg: Option<f64>,
+    plot: Option<&Path>,
+) -> CliResult<()> {
+    let loaded = geardyn_case::load::load_case(path, overrides)?;
+    let report = modes_report(&loaded, angle_deg)?;
+    if json {
+        let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");
+        print_stdout(&format!("{text}\n"));
+    } else {
+        print_stdout(&format!("geardyn modes — {}\n\n{}", path.display(), table(&report)));
+    }
+    if let Some(p) = plot {
+        save(&interference_diagram(&report), p)?;
+    }
+    Ok(())
+}
+
+/// One line per mode: frequency, mesh energy share, the shape.
+fn table(r: &ModesReport) -> String {
+    let m = &r.modes;
+    let mut out = format!(
+        "model {}{}, mesh stiffness {:.4e} N/m; mesh frequency {:.1} Hz at {:.0} rpm\n\n",
+        r.model,
+        if r.driveline { " + drive line" } else { "" },
+        m.mesh_stiffness_n_per_m,
+        r.mesh_frequency_hz,
+        r.pinion_speed_rpm
+    );
+    out.push_str(&format!(
+        "{:>4} {:>12} {:>8}  shape ({})\n",
+        "mode",
+        "f (Hz)",
+        "mesh E",
+        m.dof_names.join(", ")
+    ));
+    for (i, f) in m.natural_frequencies_hz.iter().enumerate() {
+        let shape: Vec<String> = m.mode_shapes[i].iter().map(|v| format!("{v:+.3}")).collect();
+        out.push_str(&format!(
+            "{:>4} {:>12.2} {:>8.3}  {}\n",
+            i + 1,
+            f,
+            m.mesh_strain_energy_fraction[i],
+            shape.join(" ")
+        ));
+    }
+    out
+}
+
+/// Mesh harmonics n z1 n1 (n = 1 … 3) against the pinion speed, up to where the mesh frequency
+/// passes the highest natural frequency (at least twice the case's speed), and the natural
+/// frequencies as horizontal lines: crossings are the speeds of resonance.
+fn interference_diagram(r: &ModesReport) -> Figure {
+    let z1 = f64::from(r.pinion_teeth);
+    let f_max = r.modes.natural_frequencies_hz.last().copied().unwrap_or(r.mesh_frequency_hz);
+    let top = (2.0 * r.pinion_speed_rpm).max(1.1 * f_max * 60.0 / z1);
+    let y_top = 1.1 * f_max;
+    let mut series: Vec<Series> = (1..=HARMONICS)
+        .map(|n| Series {
+            label: format!("{n} × mesh frequency"),
+            // Up to where the line leaves the frequency range.
+            x: vec![0.0, top.min(y_top * 60.0 / (f64::from(n) * z1))],
+            y: vec![0.0, (f64::from(n) * z1 * top / 60.0).min(y_top)],
+            color: n as usize - 1,
+            stems: false,
+        })
+        .collect();
+    for (i, f) in r.modes.natural_frequencies_hz.iter().enumerate() {
+        let label = if i == 0 { "natural frequencies".to_string() } else { String::new() };
+        series.push(Series { label, x: vec![0.0, top], y: vec![*f, *f], color: 4, stems: false });
+    }
+    Figure {
+        title: format!("Interference diagram ({} model)", r.model),
+        panels: vec![Panel {
+            x_label: "pinion speed (rpm)".into(),
+            y_label: "frequency (Hz)".into(),
+            series,
+            x_range: Some((0.0, top)),
+            y_range: Some((0.0, y_top)),
+            ..Panel::default()
+        }],
+        size: Some((1200, 700)),
+    }
+}
