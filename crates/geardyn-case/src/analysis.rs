@@ -166,13 +166,20 @@ pub fn settings(section: &AnalysisSection, p: &Prepared) -> CaseResult<AnalysisS
         ));
     }
     Ok(AnalysisSummary {
-        signal: section.signal,
+        signal: checked_signal(&section.signal, p)?,
         sensor_noise_rms_m: noise,
         noise_seed: section.noise_seed,
         sample_rate_hz: p.run.sample_rate,
         teeth: kin.teeth,
         samples_per_revolution: mesh_locked_samples_per_rev(p.run.sample_rate, shaft_hz, kin.teeth[0]),
-        resampling: "cubic Hermite of (dte, dte_rate) against (theta1, omega1)".into(),
+        resampling: if section.signal.is_dte() {
+            "cubic Hermite of (dte, dte_rate) against (theta1, omega1)".into()
+        } else {
+            format!(
+                "cubic Hermite of ({}, its central-difference rate) against (theta1, omega1)",
+                section.signal.0
+            )
+        },
         faulty_tooth,
         faulty_tooth_angle_deg,
         revolutions: 0,
@@ -343,6 +350,59 @@ fn floor_notes(a: &Analysis) -> Vec<String> {
         ));
     }
     notes
+}
+
+/// The analysed signal if the run has it: `dte` or one of the run's channels.
+fn checked_signal(signal: &AnalysisSignalName, p: &Prepared) -> CaseResult<AnalysisSignalName> {
+    let names: Vec<String> = p.channels().into_iter().map(|c| c.name).collect();
+    if signal.is_dte() || names.iter().any(|n| *n == signal.0 && n != "t_s") {
+        return Ok(signal.clone());
+    }
+    Err(crate::schema::invalid(
+        "analysis.signal",
+        &signal.0,
+        "must be `dte` or a time-series column of this run",
+        &format!("use one of: {}", names[1..].join(", ")),
+    )
+    .into())
+}
+
+/// Feeds the analysis a signal whose rate the run does not give: the rate from central
+/// differences on the uniform time grid (one-sided at the two ends), each sample one late.
+/// (Cubic Hermite with O(Δt²) rates stays third-order accurate where the signal is smooth.)
+#[derive(Debug, Default)]
+pub struct DifferencedSignal {
+    interval: f64,
+    previous: Option<(f64, f64, f64)>,
+    current: Option<(f64, f64, f64)>,
+}
+
+impl DifferencedSignal {
+    /// For samples `interval` seconds apart.
+    pub fn new(interval: f64) -> DifferencedSignal {
+        DifferencedSignal { interval, ..DifferencedSignal::default() }
+    }
+
+    /// Adds θ1, ω1 and the value of one sample (the previous one goes to the analyzer).
+    pub fn push(&mut self, analyzer: &mut RunAnalyzer, theta1: f64, omega1: f64, value: f64) {
+        if let Some((t, w, v)) = self.current {
+            let rate = match self.previous {
+                Some((_, _, p)) => (value - p) / (2.0 * self.interval),
+                None => (value - v) / self.interval,
+            };
+            analyzer.push(t, w, v, rate);
+        }
+        self.previous = self.current;
+        self.current = Some((theta1, omega1, value));
+    }
+
+    /// Hands the last sample to the analyzer.
+    pub fn finish(self, analyzer: &mut RunAnalyzer) {
+        if let Some((t, w, v)) = self.current {
+            let rate = self.previous.map_or(0.0, |(_, _, p)| (v - p) / self.interval);
+            analyzer.push(t, w, v, rate);
+        }
+    }
 }
 
 /// The settings of `case` for `prepared`: a shortcut used by `simulate`.

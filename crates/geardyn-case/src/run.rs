@@ -7,7 +7,7 @@
 use geardyn::dynamics::{simulate as integrate_model, CoupledSample, Sample};
 use geardyn::solver::{Method, SolverStats};
 
-use crate::analysis::{analyzer_for, RunAnalysis};
+use crate::analysis::{analyzer_for, DifferencedSignal, RunAnalysis};
 use crate::channels::Channel;
 use crate::error::{CaseError, CaseResult};
 use crate::geometry::GeometryReport;
@@ -69,6 +69,12 @@ pub fn simulate_observed<E>(
     let mut analyzer = analyzer_for(&p.case, p, usize::try_from(count).unwrap_or(0))?;
     let (mut dte, mut force) = (Running::default(), Running::default());
     let mut coupled = CoupledStats::default();
+    // The analysed signal: the DTE with its rate, or a column read from the row (its rate by
+    // central differences).
+    let signal = &p.case.analysis.signal;
+    let column = (!signal.is_dte()).then(|| p.channels().iter().position(|c| c.name == signal.0)).flatten();
+    let mut differenced = DifferencedSignal::new(1.0 / p.run.sample_rate);
+    let mut row = Vec::new();
     let mut failure: Option<E> = None;
     let mut written = 0u64;
     let mut sink = |s: &CoupledSample| {
@@ -85,7 +91,13 @@ pub fn simulate_observed<E>(
         for (r, f) in coupled.bearing.iter_mut().zip(s.bearing_force) {
             r.push(f[0].hypot(f[1]));
         }
-        analyzer.push_sample(&s.base);
+        match column {
+            None => analyzer.push_sample(&s.base),
+            Some(i) => {
+                p.row(s, &mut row);
+                differenced.push(&mut analyzer, s.base.theta[0], s.base.omega[0], row[i]);
+            }
+        }
         written += 1;
     };
     let stats = match &p.coupled {
@@ -96,6 +108,7 @@ pub fn simulate_observed<E>(
     if let Some(e) = failure {
         return Err(RunError::Observer(e));
     }
+    differenced.finish(&mut analyzer);
     let analysis = analyzer.finish();
     let mut summary = make_summary(p, stats, &dte, &force, written, &analysis);
     if let Some(c) = &p.coupled {

@@ -701,7 +701,7 @@ pub struct AnalysisSection {
 impl Default for AnalysisSection {
     fn default() -> Self {
         AnalysisSection {
-            signal: AnalysisSignalName::Dte,
+            signal: AnalysisSignalName::default(),
             sensor_noise_rms_m: 0.0,
             noise_seed: 1,
             max_revolutions: crate::analysis::default_max_revolutions(),
@@ -709,11 +709,22 @@ impl Default for AnalysisSection {
     }
 }
 
-/// Signals `simulate` can analyse.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum AnalysisSignalName {
-    /// Dynamic transmission error δ, m (order-tracked with its rate δ̇: cubic Hermite).
-    #[default]
-    Dte,
+/// The signal `simulate` analyses (SPEC §5.2: any column): `dte` (the default, the dynamic
+/// transmission error δ with its rate δ̇) or the name of any time-series column of the run,
+/// e.g. `acc1_v_m_s2` (a housing accelerometer) or `mesh_deflection_m`.
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(transparent)]
+pub struct AnalysisSignalName(pub String);
+
+impl Default for AnalysisSignalName {
+    fn default() -> Self {
+        AnalysisSignalName("dte".into())
+    }
+}
+
+impl AnalysisSignalName {
+    /// Whether this is the DTE (`dte` or `dte_m`), analysed with its exact rate.
+    pub fn is_dte(&self) -> bool {
+        self.0 == "dte" || self.0 == "dte_m"
+    }
 }

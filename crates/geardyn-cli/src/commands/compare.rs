@@ -273,13 +273,26 @@ fn reanalyse(run: &Run) -> CliResult<RunAnalysis> {
             run.dir.display()
         )));
     }
-    let names = ["theta1_rad", "omega1_rad_s", "dte_m", "dte_rate_m_s"];
-    let c = crate::commands::analyze::read_columns(&file, &names)?;
-    let mut analyzer = RunAnalyzer::new(settings.settings_only(), c[0].len())?;
-    for (((theta, omega), dte), rate) in c[0].iter().zip(&c[1]).zip(&c[2]).zip(&c[3]) {
-        analyzer.push(*theta, *omega, *dte, *rate);
-    }
-    let again = analyzer.finish();
+    let again = if settings.signal.is_dte() {
+        let names = ["theta1_rad", "omega1_rad_s", "dte_m", "dte_rate_m_s"];
+        let c = crate::commands::analyze::read_columns(&file, &names)?;
+        let mut analyzer = RunAnalyzer::new(settings.settings_only(), c[0].len())?;
+        for (((theta, omega), dte), rate) in c[0].iter().zip(&c[1]).zip(&c[2]).zip(&c[3]) {
+            analyzer.push(*theta, *omega, *dte, *rate);
+        }
+        analyzer.finish()
+    } else {
+        // Another column: its rate by central differences, as `simulate` analysed it.
+        let names = ["theta1_rad", "omega1_rad_s", settings.signal.0.as_str()];
+        let c = crate::commands::analyze::read_columns(&file, &names)?;
+        let mut analyzer = RunAnalyzer::new(settings.settings_only(), c[0].len())?;
+        let mut d = geardyn_case::analysis::DifferencedSignal::new(1.0 / settings.sample_rate_hz);
+        for ((theta, omega), v) in c[0].iter().zip(&c[1]).zip(&c[2]) {
+            d.push(&mut analyzer, *theta, *omega, *v);
+        }
+        d.finish(&mut analyzer);
+        analyzer.finish()
+    };
     if let Some(name) = first_mismatch(&run.indicators, &again) {
         eprintln!(
             "warning: `{}` does not reproduce `{}` ({name} differs): the files are from different runs; \
