@@ -24,16 +24,23 @@ pub struct Traces {
     pub dte: Vec<f64>,
     /// k, N/m.
     pub k: Vec<f64>,
+    /// Mesh deflection δ (coupled models), m.
+    pub deflection: Vec<f64>,
+    /// Vertical housing acceleration at the pinion, acc1_v (lateral-torsional model), m/s².
+    pub acc1_v: Vec<f64>,
 }
 
 impl Traces {
     /// Keeps what the response plot draws of one sample.
-    pub fn push(&mut self, s: &geardyn::dynamics::Sample) {
+    pub fn push(&mut self, c: &geardyn::dynamics::CoupledSample) {
+        let s = &c.base;
         self.t.push(s.t);
         self.theta1.push(s.theta[0]);
         self.theta2.push(s.theta[1]);
         self.dte.push(s.mesh.dte);
         self.k.push(s.mesh.stiffness);
+        self.deflection.push(c.mesh_deflection);
+        self.acc1_v.push(c.acceleration[0][1]);
     }
 }
 
@@ -79,7 +86,8 @@ fn zoom_window(p: &Prepared, t_ms: &[f64], markers: &[Marker]) -> (f64, f64) {
 }
 
 /// Writes DIR/response.png and DIR/response.svg: the DTE of the whole record on top, then one
-/// pinion revolution of DTE, gear rotation response and mesh stiffness.
+/// pinion revolution of DTE, gear rotation response and mesh stiffness; with bearings also the
+/// mesh deflection δ and the pinion housing's vertical acceleration over that revolution.
 pub fn response_plot(case: &Case, p: &Prepared, traces: &Traces, dir: &Path) -> CliResult<()> {
     let t_ms: Vec<f64> = traces.t.iter().map(|t| t * 1e3).collect();
     let markers = fault_markers(p, traces);
@@ -95,14 +103,21 @@ pub fn response_plot(case: &Case, p: &Prepared, traces: &Traces, dir: &Path) -> 
         x_range,
         ..Panel::default()
     };
-    let panels = vec![
+    let mut panels = vec![
         panel("DTE δ (µm)", line(dte_um.clone(), 0), None),
         panel("DTE δ (µm), one revolution", line(dte_um, 0), Some(zoom)),
         panel("gear rotation θ₂ − fit (µrad)", line(rotation, 2), Some(zoom)),
         panel("mesh stiffness k (N/µm)", line(traces.k.iter().map(|v| v * 1e-6).collect(), 3), Some(zoom)),
     ];
+    let lateral = p.coupled.as_ref().is_some_and(|c| c.layout.lateral.is_some());
+    if lateral {
+        let deflection = traces.deflection.iter().map(|v| v * 1e6).collect();
+        panels.push(panel("mesh deflection (µm)", line(deflection, 4), Some(zoom)));
+        panels.push(panel("housing acc1_v (m/s²)", line(traces.acc1_v.clone(), 5), Some(zoom)));
+    }
+    let height = 325 * panels.len() as u32;
     let title = case.description.clone().unwrap_or_else(|| "geardyn simulate".into());
-    let figure = Figure { title, panels, size: Some((1200, 1300)) };
+    let figure = Figure { title, panels, size: Some((1200, height)) };
     save(&figure, &dir.join("response.png"))?;
     save(&figure, &dir.join("response.svg"))
 }

@@ -107,7 +107,7 @@ fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
             n.write(&values)?;
         }
         if args.plot {
-            plot.push(&s.base);
+            plot.push(s);
         }
         written += 1;
         if let Some(bar) = &progress {
