@@ -6,6 +6,7 @@ pub mod examples;
 pub mod friction;
 pub mod geometry;
 pub mod modes;
+pub mod shell;
 pub mod simulate;
 pub mod stiffness;
 pub mod sweep;

@@ -10,9 +10,9 @@ use geardyn::dynamics::CoupledSample;
 use geardyn_case::{prepare, simulate_observed, Prepared, Run, RunError, Summary};
 
 use crate::error::{CliError, CliResult};
-use crate::output::{print_stdout, write_atomic};
-use crate::simulate_plot::{response_plot, Traces};
-use crate::timeseries::{CsvWriter, NpyWriter};
+use crate::output::timeseries::{CsvWriter, NpyWriter};
+use crate::output::{print_stdout, shown, write_atomic};
+use crate::plot::response::{response_plot, Traces};
 
 /// Command-line switches of `simulate`.
 #[derive(Debug, Clone)]
@@ -33,13 +33,13 @@ pub fn run(path: &Path, overrides: &[String], args: &SimulateArgs) -> CliResult<
     let summary = write_outputs(&prepared, args)?;
     let elapsed = started.elapsed().as_secs_f64();
     let mut text = format!(
-        "geardyn simulate — {}\nwrote {}/timeseries.csv ({} rows × {} columns){}, summary.json{}\n",
+        "geardyn simulate — {}\nwrote {} ({} rows × {} columns){}, summary.json{}\n",
         path.display(),
-        args.out.display(),
+        shown(&args.out, "timeseries.csv"),
         summary.run.samples,
         summary.run.columns.len(),
         if args.npy { ", timeseries.npy" } else { "" },
-        if args.plot { ", response, spectrum and tsa plots (.png, .svg)" } else { "" },
+        if args.plot { ", pictures response.png, spectrum.png, tsa.png (and .svg)" } else { "" },
     );
     text.push_str(&format!("solver {}: {}\n", summary.solver.method, summary.solver.stats));
     text.push_str(&format!(
@@ -55,6 +55,12 @@ pub fn run(path: &Path, overrides: &[String], args: &SimulateArgs) -> CliResult<
         "{:.3} s simulated in {elapsed:.3} s\n",
         prepared.run.settle + prepared.run.duration
     ));
+    if !args.plot {
+        text.push_str(&format!(
+            "add --plot for response, spectrum and TSA pictures ({} …)\n",
+            shown(&args.out, "response.png")
+        ));
+    }
     print_stdout(&text);
     Ok(())
 }
@@ -143,8 +149,8 @@ fn analysis_plots(run: &geardyn_case::RunAnalysis, dir: &Path) -> CliResult<()> 
     let Some(a) = &run.analysis else { return Ok(()) };
     let name = "dte_m";
     for (stem, figure) in [
-        ("spectrum", crate::signal_plots::spectrum_figure(a, name)),
-        ("tsa", crate::signal_plots::tsa_figure(a, name)),
+        ("spectrum", crate::plot::signal::spectrum_figure(a, name)),
+        ("tsa", crate::plot::signal::tsa_figure(a, name)),
     ] {
         for ext in ["png", "svg"] {
             crate::plot::save(&figure, &dir.join(format!("{stem}.{ext}")))?;
