@@ -32,6 +32,7 @@
 
 pub mod analysis;
 pub mod channels;
+pub mod coupled;
 pub mod dynamics;
 pub mod error;
 pub mod faults;
@@ -39,6 +40,7 @@ pub mod friction;
 pub mod friction_report;
 pub mod geometry;
 pub mod load;
+pub mod modes;
 pub mod pipeline;
 pub mod run;
 pub mod schema;
@@ -58,6 +60,7 @@ pub use channels::{channels, Channel};
 pub use error::{CaseError, CaseResult, InvalidKey};
 pub use geometry::{build_geometry, geometry_report, GeometryReport};
 pub use load::LoadedCase;
+pub use modes::{modes_report, ModesReport};
 pub use pipeline::{prepare, prepare_with, Prepared};
 pub use run::{simulate, simulate_observed, simulate_recorded, Recording, Run, RunError};
 pub use schema::Case;
