@@ -14,6 +14,7 @@ mod error;
 mod examples;
 mod friction_case;
 mod input;
+mod limits;
 mod output;
 mod plot;
 mod report;
@@ -188,6 +189,7 @@ fn run(cli: Cli) -> CliResult<()> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    output::install_interrupt_cleanup();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

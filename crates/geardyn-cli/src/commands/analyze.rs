@@ -16,6 +16,9 @@ use geardyn::signal::{Indicators, LineKind};
 use serde::Serialize;
 
 use crate::error::{CliError, CliResult};
+use crate::limits::{
+    is_too_large, too_large, BoundedReader, MAX_SIGNAL_FILE_BYTES, MAX_SIGNAL_LINE_BYTES, MAX_SPECTRAL_LINES,
+};
 use crate::output::{io_error, print_stdout, write_atomic};
 use crate::signal_plots;
 
@@ -145,6 +148,7 @@ fn check_args(args: &AnalyzeArgs) -> CliResult<()> {
     if args.angle_column.is_none() {
         positive("--shaft-hz", args.shaft_hz.unwrap_or_default(), "the pinion rotation frequency in Hz")?;
     }
+    check_line_count(args.harmonics, args.sidebands)?;
     if let Some(a) = args.fault_angle_deg.filter(|a| !a.is_finite()) {
         return Err(CliError::Usage(format!(
             "--fault-angle-deg = {a}: give the faulty tooth's angle in degrees"
@@ -153,13 +157,35 @@ fn check_args(args: &AnalyzeArgs) -> CliResult<()> {
     Ok(())
 }
 
+/// The lines listed, harmonics × (1 + 4 sidebands) (a pinion and a gear sideband on each side
+/// of every harmonic), must stay within [`MAX_SPECTRAL_LINES`]: checked before anything is
+/// allocated, so `--harmonics 1000000000` is a message, not an out-of-memory abort.
+fn check_line_count(harmonics: u32, sidebands: u32) -> CliResult<()> {
+    let lines = u64::from(harmonics) * (1 + 4 * u64::from(sidebands));
+    if lines <= MAX_SPECTRAL_LINES {
+        return Ok(());
+    }
+    Err(CliError::Usage(format!(
+        "--harmonics {harmonics} --sidebands {sidebands}: {lines} spectral lines (harmonics × (1 + 4 × \
+         sidebands)) is more than the {MAX_SPECTRAL_LINES} listed at most; lines above the Nyquist \
+         frequency are not read anyway, so give fewer harmonics or sidebands (default 5 and 3)"
+    )))
+}
+
 /// Reads the named columns of a CSV file with a header row, as numbers. Errors name the file,
 /// the line and the column; an unknown column lists the columns there are.
 pub fn read_columns(path: &Path, names: &[&str]) -> CliResult<Vec<Vec<f64>>> {
     let file = std::fs::File::open(path).map_err(|source| io_error("read", path, source))?;
+    let file = BoundedReader::new(file, MAX_SIGNAL_FILE_BYTES, MAX_SIGNAL_LINE_BYTES);
     let mut reader =
         csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).flexible(true).from_reader(file);
-    let bad = |message: String| CliError::Usage(format!("`{}`: {message}", path.display()));
+    let bad = |message: String| {
+        if is_too_large(&message) {
+            too_large(path, MAX_SIGNAL_FILE_BYTES, Some(MAX_SIGNAL_LINE_BYTES))
+        } else {
+            CliError::Usage(format!("`{}`: {message}", path.display()))
+        }
+    };
     let header = reader.headers().map_err(|e| bad(format!("cannot read the header row: {e}")))?.clone();
     let mut index = Vec::with_capacity(names.len());
     for name in names {

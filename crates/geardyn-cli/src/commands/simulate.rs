@@ -4,6 +4,7 @@
 //! complete.
 
 use std::io::IsTerminal;
+use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 
 use geardyn::dynamics::{simulate, DynamicsOptions, RunOptions, Sample, TorsionalModel};
@@ -16,7 +17,7 @@ use crate::commands::geometry::build as build_geometry;
 use crate::dynamics_case::dynamics_options;
 use crate::error::{CliError, CliResult};
 use crate::input::{load_case, LoadedCase};
-use crate::output::{print_stdout, write_atomic};
+use crate::output::{check_free_space, print_stdout, timeseries_bytes, write_atomic};
 use crate::report::GeometryReport;
 use crate::run_analysis::{analyzer_for, RunAnalysis};
 use crate::simulate_plot::{response_plot, Traces};
@@ -165,6 +166,10 @@ fn run_and_write(case: &Case, p: &Prepared, args: Option<&SimulateArgs>) -> CliR
         Some(a) if a.npy => Some(NpyWriter::create(&a.out.join("timeseries.npy"), grid.count, names.len())?),
         _ => None,
     };
+    if let Some(a) = args {
+        let estimate = timeseries_bytes(grid.count, names.len(), a.npy);
+        check_free_space(&a.out, estimate, "the time series (timeseries.csv/.npy)")?;
+    }
     let want_plot = args.is_some_and(|a| a.plot);
     let mut analyzer = analyzer_for(case, p, usize::try_from(grid.count).unwrap_or(0))?;
     let progress = if args.is_some() { progress_bar(grid.count) } else { None };
@@ -173,9 +178,10 @@ fn run_and_write(case: &Case, p: &Prepared, args: Option<&SimulateArgs>) -> CliR
     let mut values = Vec::with_capacity(names.len());
     let mut failure: Option<CliError> = None;
     let mut written = 0u64;
+    // A write error (disk full, file-size limit) ends the run at once with that error.
     let sink = |s: &Sample| {
         if failure.is_some() {
-            return;
+            return ControlFlow::Break(());
         }
         if csv.is_some() || npy.is_some() {
             row(s, slots, &mut values);
@@ -186,7 +192,7 @@ fn run_and_write(case: &Case, p: &Prepared, args: Option<&SimulateArgs>) -> CliR
             .and_then(|_| npy.as_mut().map_or(Ok(()), |n| n.write(&values)));
         if let Err(e) = result {
             failure = Some(e);
-            return;
+            return ControlFlow::Break(());
         }
         dte.push(s.mesh.dte);
         force.push(s.mesh.mesh_force);
@@ -204,6 +210,7 @@ fn run_and_write(case: &Case, p: &Prepared, args: Option<&SimulateArgs>) -> CliR
                 bar.set_position(written);
             }
         }
+        ControlFlow::Continue(())
     };
     let stats = simulate(&p.model, &p.run, sink)
         .map_err(|source| CliError::Model { context: "the simulation".into(), source })?;

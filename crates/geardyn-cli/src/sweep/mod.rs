@@ -14,7 +14,8 @@ use rayon::prelude::*;
 use crate::case::Case;
 use crate::error::{CliError, CliResult};
 use crate::input::parse_case;
-use crate::output::io_error;
+use crate::limits::{check_jobs, read_text_bounded, MAX_CASE_FILE_BYTES, MAX_SWEEP_CASES};
+use crate::output::check_free_space;
 use plan::{expand, parse_vary, PlannedCase, Shard};
 use store::{CaseResult, Manifest, SweepDir};
 
@@ -56,8 +57,7 @@ pub struct SweepOutcome {
 /// Runs (or resumes) a sweep. `columns` are the summary scalars of the results file, in order;
 /// the runner returns values for (some of) them.
 pub fn run(options: &SweepOptions, columns: &[&str], runner: &Runner) -> CliResult<SweepOutcome> {
-    let text =
-        std::fs::read_to_string(&options.case).map_err(|e| io_error("read case file", &options.case, e))?;
+    let text = read_text_bounded(&options.case, MAX_CASE_FILE_BYTES, "read case file")?;
     parse_case(&text, &options.case, &options.overrides)?; // the base case must be well-formed
     let varies = options.varies.iter().map(|v| parse_vary(v)).collect::<CliResult<Vec<_>>>()?;
     for (i, v) in varies.iter().enumerate() {
@@ -68,6 +68,9 @@ pub fn run(options: &SweepOptions, columns: &[&str], runner: &Runner) -> CliResu
             )));
         }
     }
+    check_case_count(&varies)?;
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let jobs = options.jobs.map_or(Ok(cores), |j| check_jobs(j, cores))?;
     let shard = options.shard.as_deref().map(Shard::parse).transpose()?.unwrap_or(Shard::ALL);
     let planned = expand(&varies);
     let manifest = Manifest {
@@ -80,6 +83,11 @@ pub fn run(options: &SweepOptions, columns: &[&str], runner: &Runner) -> CliResu
     let mine: Vec<&PlannedCase> = planned.iter().filter(|c| shard.contains(c.index)).collect();
     let todo: Vec<&PlannedCase> = mine.iter().copied().filter(|c| !store.is_done(&c.id)).collect();
     let skipped = mine.len() - todo.len();
+    check_free_space(
+        &options.out,
+        CASE_FILE_BYTES * 2 * todo.len() as u64,
+        "the sweep's case files and results.csv",
+    )?;
 
     let progress = indicatif::ProgressBar::new(todo.len() as u64);
     progress.set_style(
@@ -89,9 +97,8 @@ pub fn run(options: &SweepOptions, columns: &[&str], runner: &Runner) -> CliResu
         .expect("valid template"),
     );
     let failed = AtomicUsize::new(0);
-    let jobs = options.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.max(1))
+        .num_threads(jobs)
         .build()
         .map_err(|e| CliError::Usage(format!("cannot start {jobs} worker threads: {e}")))?;
     pool.install(|| {
@@ -110,6 +117,29 @@ pub fn run(options: &SweepOptions, columns: &[&str], runner: &Runner) -> CliResu
     let (results, rows) = store.assemble(&planned, shard, &varies, columns)?;
     let failed = failed.into_inner();
     Ok(SweepOutcome { ok: todo.len() - failed, failed, skipped, rows, results })
+}
+
+/// A generous size of one case's result file (`cases/cNNNNNN.json`: id, values, 24 scalars),
+/// bytes; its row in `results.csv` is smaller.
+const CASE_FILE_BYTES: u64 = 2048;
+
+/// The product of the value counts must stay within [`MAX_SWEEP_CASES`]; checked (without
+/// overflow) before the cases are expanded.
+fn check_case_count(varies: &[plan::Vary]) -> CliResult<()> {
+    let total = varies.iter().try_fold(1u64, |n, v| n.checked_mul(v.values.len() as u64));
+    match total {
+        Some(n) if n <= MAX_SWEEP_CASES => Ok(()),
+        _ => {
+            let counts: Vec<String> =
+                varies.iter().map(|v| format!("{} ({})", v.key, v.values.len())).collect();
+            Err(CliError::Usage(format!(
+                "--vary {}: the product is {} cases, more than the {MAX_SWEEP_CASES} a sweep runs at most; \
+                 give fewer values, or split the sweep into several --out directories",
+                counts.join(" × "),
+                total.map_or("more than 2^64".to_string(), |n| n.to_string())
+            )))
+        }
+    }
 }
 
 /// Runs one case; any error (bad combination, solver failure, even a panic) becomes a

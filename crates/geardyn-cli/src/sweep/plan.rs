@@ -51,6 +51,12 @@ fn parse_range(list: &str) -> Result<Option<Vec<String>>, String> {
     let (start, stop) = (num(parts[0])?, num(parts[1])?);
     let count: usize =
         parts[2].trim().parse().map_err(|_| format!("count `{}` must be a whole number ≥ 1", parts[2]))?;
+    let most = crate::limits::MAX_SWEEP_CASES;
+    if count as u64 > most {
+        return Err(format!(
+            "count {count} is more than the {most} cases a sweep runs at most; give fewer values"
+        ));
+    }
     if count == 0 || !start.is_finite() || !stop.is_finite() {
         return Err("start:stop:count needs finite start and stop and a count ≥ 1".into());
     }
@@ -162,6 +168,7 @@ mod tests {
             ("a.b=1:x:3", "`x` in start:stop:count is not a number"),
             ("a.b=1:2:0", "a count ≥ 1"),
             ("a.b=1:2:1", "a count of 1 needs start = stop"),
+            ("a.b=1000:1200:1000000000000", "more than the 1000000 cases a sweep runs at most"),
         ] {
             let e = parse_vary(arg).unwrap_err().to_string();
             assert!(e.contains(msg), "{arg}: {e}");

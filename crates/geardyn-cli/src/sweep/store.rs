@@ -14,7 +14,8 @@ use serde::{Deserialize, Serialize};
 
 use super::plan::{PlannedCase, Shard, Vary};
 use crate::error::{CliError, CliResult};
-use crate::output::{io_error, write_atomic};
+use crate::limits::{read_text_bounded, MAX_CASE_FILE_BYTES};
+use crate::output::{io_error, write_atomic, write_atomic_new};
 
 /// What a sweep is: a re-run into the same directory must match it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -46,38 +47,30 @@ pub struct CaseResult {
     pub scalars: Vec<(String, f64)>,
 }
 
-/// An open sweep directory.
+/// An open sweep directory, locked for this process while it is open.
 #[derive(Debug)]
 pub struct SweepDir {
     root: PathBuf,
+    /// `DIR/.lock`, held with an exclusive advisory lock (flock): released by the kernel when the
+    /// process ends, however it ends, so a killed sweep leaves no lock behind.
+    _lock: std::fs::File,
 }
 
 impl SweepDir {
-    /// Opens (or starts) the sweep in `root`. A directory holding a different sweep is an error.
+    /// Opens (or starts) the sweep in `root`. A directory holding a different sweep, or that
+    /// another running sweep holds, is an error.
     pub fn open(root: &Path, manifest: &Manifest) -> CliResult<SweepDir> {
         let cases = root.join("cases");
         std::fs::create_dir_all(&cases).map_err(|e| io_error("create directory", &cases, e))?;
+        let lock = lock_folder(root)?;
         let path = root.join("sweep.json");
-        if path.exists() {
-            let text = std::fs::read_to_string(&path).map_err(|e| io_error("read", &path, e))?;
-            let existing: Manifest = serde_json::from_str(&text).map_err(|e| {
-                CliError::Usage(format!(
-                    "`{}` is not a geardyn sweep manifest ({e}); use another --out",
-                    path.display()
-                ))
-            })?;
-            if existing != *manifest {
-                return Err(CliError::Usage(format!(
-                    "`{}` holds a different sweep (case file, --set or --vary differ); resume it with the \
-                     same arguments, or use a new --out directory",
-                    root.display()
-                )));
-            }
-        } else {
-            let text = serde_json::to_string_pretty(manifest).expect("manifest serialises");
-            write_atomic(&path, text.as_bytes())?;
+        let text = serde_json::to_string_pretty(manifest).expect("manifest serialises");
+        // Created only if absent (atomic): of two sweeps started together, one creates it and
+        // the other finds it, whatever the order.
+        if !write_atomic_new(&path, text.as_bytes())? {
+            check_same_sweep(root, &path, manifest)?;
         }
-        Ok(SweepDir { root: root.to_path_buf() })
+        Ok(SweepDir { root: root.to_path_buf(), _lock: lock })
     }
 
     fn case_path(&self, id: &str) -> PathBuf {
@@ -159,6 +152,49 @@ impl SweepDir {
     }
 }
 
+/// Takes the exclusive lock of the sweep folder, or says which run holds it.
+fn lock_folder(root: &Path) -> CliResult<std::fs::File> {
+    use fs4::fs_std::FileExt;
+    let path = root.join(".lock");
+    let file = std::fs::OpenOptions::new()
+        .create(true)
+        .truncate(false)
+        .read(true)
+        .write(true)
+        .open(&path)
+        .map_err(|e| io_error("create the lock file", &path, e))?;
+    match file.try_lock_exclusive() {
+        Ok(true) => Ok(file),
+        Ok(false) => Err(CliError::Usage(format!(
+            "`{}` is in use by another running `geardyn sweep` (it holds `{}`); wait for it to end, \
+             or give this sweep another --out directory (to split one sweep over several processes \
+             use --shard i/N with one --out each)",
+            root.display(),
+            path.display()
+        ))),
+        Err(e) => Err(io_error("lock", &path, e)),
+    }
+}
+
+/// The manifest in `path` must be this sweep's.
+fn check_same_sweep(root: &Path, path: &Path, manifest: &Manifest) -> CliResult<()> {
+    let text = read_text_bounded(path, MAX_CASE_FILE_BYTES * 4, "read")?;
+    let existing: Manifest = serde_json::from_str(&text).map_err(|e| {
+        CliError::Usage(format!(
+            "`{}` is not a geardyn sweep manifest ({e}); use another --out",
+            path.display()
+        ))
+    })?;
+    if existing != *manifest {
+        return Err(CliError::Usage(format!(
+            "`{}` holds a different sweep (case file, --set or --vary differ); resume it with the \
+             same arguments, or use a new --out directory",
+            root.display()
+        )));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::plan::expand;
@@ -211,5 +247,15 @@ mod tests {
         other.overrides.push("pinion.teeth=20".into());
         let e = SweepDir::open(dir.path(), &other).unwrap_err().to_string();
         assert!(e.contains("holds a different sweep"), "{e}");
+    }
+
+    #[test]
+    fn a_folder_held_by_a_running_sweep_is_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let held = SweepDir::open(dir.path(), &manifest()).unwrap();
+        let e = SweepDir::open(dir.path(), &manifest()).unwrap_err().to_string();
+        assert!(e.contains("in use by another running `geardyn sweep`") && e.contains(".lock"), "{e}");
+        drop(held);
+        SweepDir::open(dir.path(), &manifest()).expect("free again once the first one ends");
     }
 }

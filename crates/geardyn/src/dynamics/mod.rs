@@ -18,7 +18,7 @@ use crate::error::{require_positive, Result};
 use crate::friction::{BearingFriction, FrictionModel};
 use crate::geometry::Geometry;
 use crate::mesh::MAX_PAIRS;
-use crate::solver::{integrate, Context, OutputGrid, SolverOptions, SolverStats};
+use crate::solver::{integrate, Context, OutputGrid, SinkFlow, SolverOptions, SolverStats};
 use crate::stiffness::MeshStiffness;
 
 pub use contact::ContactMode;
@@ -184,11 +184,12 @@ impl TorsionalModel {
 }
 
 /// Runs the model from its static equilibrium ([`TorsionalModel::initial_state`]) at t = 0
-/// through the settling time and calls `sink` with every output sample.
-pub fn simulate(
+/// through the settling time and calls `sink` with every output sample. A sink may return
+/// `ControlFlow::Break(())` to end the run at once (see [`crate::solver::SinkFlow`]).
+pub fn simulate<R: SinkFlow>(
     model: &TorsionalModel,
     run: &RunOptions,
-    mut sink: impl FnMut(&Sample),
+    mut sink: impl FnMut(&Sample) -> R,
 ) -> Result<SolverStats> {
     let grid = run.grid()?;
     let y0 = model.initial_state();

@@ -3,6 +3,8 @@
 
 use super::events::{locate_crossing, time_to_angle};
 use super::{dopri5, rk4, Context, Dense, EventSystem, Method, SolverOptions, SolverStats};
+use std::ops::ControlFlow;
+
 use crate::error::{Error, Result};
 
 /// Consecutive state events without progress (steps below 1e-9 of the time scale) after which
@@ -71,12 +73,38 @@ impl<S: EventSystem<N>, const N: usize> Stepper<'_, S, N> {
         self.stats.rhs_calls += 1;
         f
     }
+
+    /// The statistics of the run, with the event total.
+    fn finish(mut self) -> SolverStats {
+        self.stats.events = self.stats.mesh_events + self.stats.state_events;
+        self.stats
+    }
+}
+
+/// What a sink returns: `()` (go on) or [`ControlFlow`]: `Break` ends the integration at once
+/// (a sink whose output file failed to write stops the run instead of integrating on).
+pub trait SinkFlow {
+    /// Whether the integration stops here.
+    fn stops(&self) -> bool;
+}
+
+impl SinkFlow for () {
+    fn stops(&self) -> bool {
+        false
+    }
+}
+
+impl SinkFlow for ControlFlow<()> {
+    fn stops(&self) -> bool {
+        self.is_break()
+    }
 }
 
 /// Integrates `sys` from (t0, y0) to the last time of `grid`, calling `sink(t, y, ctx)` at every
 /// grid time with the dense-output state and the context (segment, mode) of the step it lies
 /// in. Steps land on every mesh event and on every located state event (see the module doc).
-pub fn integrate<S, F, const N: usize>(
+/// A sink returning `ControlFlow::Break` ends the run there, with the statistics so far.
+pub fn integrate<S, F, R, const N: usize>(
     sys: &S,
     t0: f64,
     y0: [f64; N],
@@ -86,7 +114,8 @@ pub fn integrate<S, F, const N: usize>(
 ) -> Result<SolverStats>
 where
     S: EventSystem<N>,
-    F: FnMut(f64, &[f64; N], &Context<S::Mode>),
+    F: FnMut(f64, &[f64; N], &Context<S::Mode>) -> R,
+    R: SinkFlow,
 {
     options.validate()?;
     check_grid(grid, t0)?;
@@ -107,7 +136,9 @@ where
     let mut k = 0u64;
     let mut chatter = 0u32;
     while k < grid.count && grid.time(k) <= t {
-        sink(grid.time(k), &y, &ctx);
+        if sink(grid.time(k), &y, &ctx).stops() {
+            return Ok(st.finish());
+        }
         k += 1;
     }
     while t < t_end {
@@ -188,7 +219,9 @@ where
         let t1 = if to_end { t_end } else { t + h_try };
         while k < grid.count && grid.time(k) <= t1 {
             let ts = grid.time(k);
-            sink(ts, &step.dense.eval(ts), &ctx);
+            if sink(ts, &step.dense.eval(ts), &ctx).stops() {
+                return Ok(st.finish());
+            }
             k += 1;
         }
         if h_try > 0.0 {
@@ -214,11 +247,12 @@ where
     }
     while k < grid.count {
         // Only reachable through rounding of the last grid time.
-        sink(grid.time(k), &y, &ctx);
+        if sink(grid.time(k), &y, &ctx).stops() {
+            break;
+        }
         k += 1;
     }
-    st.stats.events = st.stats.mesh_events + st.stats.state_events;
-    Ok(st.stats)
+    Ok(st.finish())
 }
 
 fn check_grid(grid: &OutputGrid, t0: f64) -> Result<()> {

@@ -30,7 +30,7 @@ use std::fmt;
 
 use crate::error::{Error, Result};
 
-pub use driver::{integrate, OutputGrid};
+pub use driver::{integrate, OutputGrid, SinkFlow};
 
 /// The interval of mesh angle between two consecutive mesh events, rad.
 #[derive(Debug, Clone, Copy, PartialEq)]
