@@ -16,36 +16,20 @@ use std::path::Path;
 
 use crate::error::{CliError, CliResult};
 
-/// Largest case file (or `[stiffness] table` file) read, bytes.
-pub const MAX_CASE_FILE_BYTES: u64 = 16 << 20;
+pub use geardyn_case::limits::{human_bytes, MAX_CASE_FILE_BYTES, MAX_SWEEP_CASES};
+
 /// Largest signal or run CSV read by `analyze` and `compare`, bytes.
 pub const MAX_SIGNAL_FILE_BYTES: u64 = 2 << 30;
 /// Longest line of a signal CSV, bytes (a row of `timeseries.csv` is under 1 kB).
 pub const MAX_SIGNAL_LINE_BYTES: u64 = 1 << 20;
 /// Largest number of spectral lines `analyze` lists.
 pub const MAX_SPECTRAL_LINES: u64 = 100_000;
-/// Largest number of cases in one sweep.
-pub const MAX_SWEEP_CASES: u64 = 1_000_000;
 /// Worker threads per core a sweep may start.
 pub const JOBS_PER_CORE: usize = 4;
 
-/// Reads a text file of at most `limit` bytes: at most `limit + 1` bytes are read, so a file
-/// that never ends (`/dev/zero`, a FIFO) is refused instead of filling memory.
+/// Reads a text file of at most `limit` bytes (see [`geardyn_case::limits::read_text_bounded`]).
 pub fn read_text_bounded(path: &Path, limit: u64, what: &'static str) -> CliResult<String> {
-    let io = |source| CliError::Io { action: what, path: path.to_path_buf(), source };
-    let file = std::fs::File::open(path).map_err(io)?;
-    let mut bytes = Vec::new();
-    file.take(limit + 1).read_to_end(&mut bytes).map_err(io)?;
-    if bytes.len() as u64 > limit {
-        return Err(too_large(path, limit, None));
-    }
-    String::from_utf8(bytes).map_err(|e| {
-        CliError::Usage(format!(
-            "`{}` is not UTF-8 text (invalid byte at offset {}); save it as UTF-8",
-            path.display(),
-            e.utf8_error().valid_up_to()
-        ))
-    })
+    Ok(geardyn_case::limits::read_text_bounded(path, limit, what)?)
 }
 
 /// The error of a file past its size bound.
@@ -122,39 +106,9 @@ pub fn check_jobs(jobs: usize, cores: usize) -> CliResult<usize> {
     Ok(jobs)
 }
 
-/// Bytes as "16 MiB", "2 GiB".
-pub fn human_bytes(n: u64) -> String {
-    match n {
-        n if n >= 1 << 30 && n % (1 << 30) == 0 => format!("{} GiB", n >> 30),
-        n if n >= 1 << 20 && n % (1 << 20) == 0 => format!("{} MiB", n >> 20),
-        n if n >= 1 << 30 => format!("{:.1} GiB", n as f64 / (1u64 << 30) as f64),
-        n if n >= 1 << 20 => format!("{:.1} MiB", n as f64 / (1u64 << 20) as f64),
-        n => format!("{n} bytes"),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn a_file_that_never_ends_is_refused_after_the_bound() {
-        // /dev/zero never ends: reading stops one byte past the bound.
-        let e = read_text_bounded(Path::new("/dev/zero"), 1024, "read case file").unwrap_err().to_string();
-        assert!(e.contains("/dev/zero") && e.contains("larger than 1024 bytes"), "{e}");
-    }
-
-    #[test]
-    fn a_file_at_the_bound_is_read_and_one_byte_more_is_not() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("c.toml");
-        std::fs::write(&path, "x".repeat(100)).unwrap();
-        assert_eq!(read_text_bounded(&path, 100, "read").unwrap().len(), 100);
-        assert!(read_text_bounded(&path, 99, "read")
-            .unwrap_err()
-            .to_string()
-            .contains("larger than 99 bytes"));
-    }
 
     #[test]
     fn a_bounded_reader_fails_past_its_bound_only() {

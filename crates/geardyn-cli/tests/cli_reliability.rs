@@ -108,6 +108,21 @@ fn files_that_never_end_are_refused_past_their_bound() {
     let out = tempfile::tempdir().unwrap();
     let e = fails(&["sweep", "/dev/zero", "--out", out.path().to_str().unwrap(), "--vary", "a.b=1,2"]);
     assert!(e.contains("`/dev/zero` is larger than 16 MiB"), "{e}");
+    for command in ["geometry", "stiffness", "simulate"] {
+        let e = fails(&[command, "/dev/zero"]);
+        assert!(e.contains("`/dev/zero` is larger than 16 MiB"), "{command}: {e}");
+    }
+    let e = fails(&[
+        "stiffness",
+        "examples/paper.toml",
+        "--set",
+        "stiffness.model=table",
+        "--set",
+        "stiffness.file=/dev/zero",
+        "--set",
+        "stiffness.mean_n_per_m=4.6e8",
+    ]);
+    assert!(e.contains("`/dev/zero` is larger than 16 MiB"), "{e}");
 }
 
 #[cfg(unix)]
