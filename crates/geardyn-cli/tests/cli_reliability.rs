@@ -218,3 +218,33 @@ fn two_sweeps_started_together_into_one_folder_do_not_mix() {
     assert!(header.contains("operating.speed_rpm") != header.contains("operating.torque_nm"), "{header}");
     assert_eq!(results.lines().count(), 5, "the winner's four rows only");
 }
+
+#[test]
+fn a_sweep_gives_the_same_bits_whatever_the_jobs_the_order_or_a_resume() {
+    let run = |dir: &Path, vary: &str, jobs: &str| {
+        let mut args =
+            vec!["sweep", "examples/paper-crack-35.toml", "--out", dir.to_str().unwrap(), "--jobs", jobs];
+        args.extend_from_slice(&["--vary", vary, "--vary", "simulation.sample_rate_hz=40000,50000"]);
+        args.extend_from_slice(&SHORT);
+        ok(&args);
+        let text = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+        // Rows without the case id (ids differ between sweeps of other lists), by varied values.
+        let mut rows: Vec<String> =
+            text.lines().skip(1).map(|l| l.split_once(',').unwrap().1.to_string()).collect();
+        rows.sort();
+        rows
+    };
+    let base = tempfile::tempdir().unwrap();
+    let one = run(&base.path().join("one"), "operating.speed_rpm=600,900,1200", "1");
+    let two = run(&base.path().join("two"), "operating.speed_rpm=1200,900,600", "2");
+    assert_eq!(one, two, "--jobs 1 and 2, opposite order: the same bits (shortest round-trip floats)");
+    // A resumed sweep: drop two finished cases and run again.
+    let dir = base.path().join("one");
+    for id in ["c000000", "c000004"] {
+        std::fs::remove_file(dir.join(format!("cases/{id}.json"))).unwrap();
+    }
+    let resumed = run(&dir, "operating.speed_rpm=600,900,1200", "2");
+    assert_eq!(resumed, one);
+    let alone = run(&base.path().join("alone"), "operating.speed_rpm=1200", "1");
+    assert!(alone.iter().all(|r| one.contains(r)), "a case alone equals the same case inside a sweep");
+}
