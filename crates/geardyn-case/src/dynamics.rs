@@ -147,6 +147,7 @@ fn bearing(case: &Case) -> Result<Option<BearingFriction>, InvalidKey> {
     if mu == 0.0 {
         return Ok(None);
     }
+    crate::plausibility::check_bearing_friction(mu)?;
     let r = required("bearing.radius_mm", b.radius_mm, "give the bearing friction radius in mm, e.g. 30")?;
     let r = positive("bearing.radius_mm", r, "give the bearing friction radius in mm, e.g. 30")?;
     Ok(Some(BearingFriction { coefficient: mu, radius: r * 1e-3 }))

@@ -39,6 +39,7 @@ pub mod geometry;
 pub mod limits;
 pub mod load;
 pub mod pipeline;
+pub mod plausibility;
 pub mod run;
 pub mod schema;
 pub mod simulation;

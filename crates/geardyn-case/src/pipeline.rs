@@ -53,6 +53,9 @@ pub fn prepare_with(loaded: &LoadedCase, geometry: Geometry) -> CaseResult<Prepa
     let options: DynamicsOptions = dynamics_options(case, &geometry)?;
     let model =
         TorsionalModel::new(&geometry, mesh, &options).map_err(CaseError::model("the dynamic model"))?;
+    let torque = case.operating.torque_nm.or(case.operating.load_torque_nm).unwrap_or(0.0);
+    let (force, k) = (model.static_mesh_force(), model.mesh.healthy_mean());
+    crate::plausibility::check_static_deflection(torque, force, k, geometry.pair.module)?;
     let ctx = RunContext {
         pinion_speed: options.speed,
         mesh_frequency: mesh_frequency(geometry.pair.pinion.teeth, options.speed),

@@ -509,6 +509,7 @@ impl Case {
         let p = &self.pair;
         let module_mm = required("pair.module_mm", p.module_mm, "give the module in mm, e.g. module_mm = 4")?;
         let module_mm = positive("pair.module_mm", module_mm, "give the module in mm, e.g. 4")?;
+        let module_mm = crate::plausibility::check_module(module_mm)?;
         if !(p.pressure_angle_deg > 0.0 && p.pressure_angle_deg < 45.0) {
             return Err(invalid(
                 "pair.pressure_angle_deg",
@@ -527,13 +528,17 @@ impl Case {
             )?,
         };
         let backlash_mm = non_negative("pair.backlash_mm", p.backlash_mm, "use 0 for a tight mesh")?;
+        let (pinion, gear) = (self.pinion.wheel("pinion")?, self.gear.wheel("gear")?);
+        for (name, w) in [("pinion", &pinion), ("gear", &gear)] {
+            crate::plausibility::check_face_width(name, w.face_width * 1e3, module_mm)?;
+        }
         Ok(GearPair {
             module: module_mm * 1e-3,
             pressure_angle: p.pressure_angle_deg.to_radians(),
             rack,
             backlash: backlash_mm * 1e-3,
-            pinion: self.pinion.wheel("pinion")?,
-            gear: self.gear.wheel("gear")?,
+            pinion,
+            gear,
             inertia_method: match self.inertia.method {
                 InertiaMethodName::Disk => InertiaMethod::Disk,
                 InertiaMethodName::Paper => InertiaMethod::Paper,

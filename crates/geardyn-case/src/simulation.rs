@@ -17,6 +17,13 @@ pub const DEFAULT_SAMPLE_RATE_HZ: f64 = 100_000.0;
 /// Most samples a run may write (a guard against a unit slip in duration or rate).
 pub const MAX_SAMPLES: f64 = 2e8;
 
+/// Smallest relative tolerance of dopri5: 1e-13 ≈ 450 ε (ε = 2.2e-16), below which the local
+/// error estimate is rounding noise (Hairer, Nørsett & Wanner, Solving ODEs I, §II.4).
+pub const MIN_RTOL: f64 = 1e-13;
+/// Largest absolute tolerance of dopri5 on the state (m along the line of action, and rad), m:
+/// one micrometre, the order of the static deflection of a loaded tooth pair.
+pub const MAX_ATOL_M: f64 = 1e-6;
+
 /// What the conversion needs to know about the case besides the section.
 #[derive(Debug, Clone, Copy)]
 pub struct RunContext {
@@ -78,7 +85,68 @@ pub fn run_options(s: &SimulationSection, ctx: &RunContext) -> Result<RunOptions
         ));
     }
     let solver = SolverOptions { method: method(s, ctx)?, ..SolverOptions::default() };
-    Ok(RunOptions { settle: settle_rev * revolution, duration, sample_rate: rate, solver })
+    let settle = settle_rev * revolution;
+    check_work(s, (settle, duration), &solver, ctx)?;
+    Ok(RunOptions { settle, duration, sample_rate: rate, solver })
+}
+
+/// Steps an adaptive run takes at least per mesh natural period T_n (Dormand–Prince resolves a
+/// vibration with ~10–20 steps per period at rtol = 1e-8; 10 is a low estimate).
+const MIN_STEPS_PER_NATURAL_PERIOD: f64 = 10.0;
+
+/// The work of a run, estimated before it starts: integrator steps = simulated time / step
+/// (RK4), or ≥ [`MIN_STEPS_PER_NATURAL_PERIOD`] per natural period (dopri5). A run whose estimate
+/// passes the solver's step limit would grind for minutes and then fail at that limit: it is
+/// refused up front, naming the key that drives the work.
+fn check_work(
+    s: &SimulationSection,
+    (settle, duration): (f64, f64),
+    solver: &SolverOptions,
+    ctx: &RunContext,
+) -> Result<(), InvalidKey> {
+    let limit = solver.max_steps as f64;
+    let total = settle + duration;
+    match solver.method {
+        Method::Rk4 { step } => {
+            let steps = total / step;
+            if steps > limit {
+                return Err(invalid(
+                    "simulation.step_s",
+                    step,
+                    &format!(
+                        "{total:.4} s simulated (settling and written) in steps of {step:e} s is {steps:.2e} RK4 \
+                         steps, more than the solver's limit of {limit:e}"
+                    ),
+                    &format!(
+                        "use about T_n/40 = {:.2e} s (T_n the mesh natural period), solver = \"dopri5\", or a shorter run",
+                        1.0 / (40.0 * ctx.natural_frequency)
+                    ),
+                ));
+            }
+        }
+        Method::DormandPrince { .. } => {
+            let steps = total * ctx.natural_frequency * MIN_STEPS_PER_NATURAL_PERIOD;
+            if steps > limit {
+                let (key, value) = match (settle > duration, s.duration_s.is_some()) {
+                    (true, _) => ("simulation.settle_revolutions", format!("{settle:.4} s of settling")),
+                    (false, true) => ("simulation.duration_s", format!("{duration:.4} s")),
+                    (false, false) => ("simulation.revolutions", format!("{duration:.4} s")),
+                };
+                return Err(invalid(
+                    key,
+                    value,
+                    &format!(
+                        "the run spans {:.2e} periods of the mesh natural frequency ({:.0} Hz), at least {steps:.2e} \
+                         integrator steps, more than the solver's limit of {limit:e}",
+                        total * ctx.natural_frequency,
+                        ctx.natural_frequency
+                    ),
+                    "simulate less (duration_s or revolutions, and settle_revolutions), or split the run",
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 fn sample_rate(s: &SimulationSection, ctx: &RunContext) -> Result<f64, InvalidKey> {
@@ -108,12 +176,23 @@ fn method(s: &SimulationSection, ctx: &RunContext) -> Result<Method, InvalidKey>
     let period = 1.0 / ctx.natural_frequency;
     match s.solver() {
         SolverName::Dopri5 => {
+            if let Some(step) = s.step_s {
+                return Err(invalid(
+                    "simulation.step_s",
+                    step,
+                    "is the fixed step of solver = \"rk4\"; the adaptive dopri5 chooses its own steps and would ignore it",
+                    "remove step_s (dopri5 is controlled by rtol and atol), or set solver = \"rk4\"",
+                ));
+            }
             let rtol = s.rtol.unwrap_or(1e-8);
-            if !(rtol > 0.0 && rtol < 1.0) {
+            if !(rtol >= MIN_RTOL && rtol < 1.0) {
                 return Err(invalid(
                     "simulation.rtol",
                     rtol,
-                    "the relative tolerance must lie strictly between 0 and 1",
+                    &format!(
+                        "the relative tolerance must lie in [{MIN_RTOL:e}, 1): below ~500 machine epsilons \
+                         double precision cannot meet it and the step size collapses"
+                    ),
                     "use e.g. 1e-8 (tighter: 1e-10, looser: 1e-6)",
                 ));
             }
@@ -122,6 +201,17 @@ fn method(s: &SimulationSection, ctx: &RunContext) -> Result<Method, InvalidKey>
                 s.atol.unwrap_or(1e-12),
                 "give the absolute tolerance in metres along the line of action, e.g. 1e-12",
             )?;
+            if atol > MAX_ATOL_M {
+                return Err(invalid(
+                    "simulation.atol",
+                    atol,
+                    &format!(
+                        "an absolute tolerance above {MAX_ATOL_M:e} m is as large as the tooth deflection it \
+                         should resolve (micrometres): the error control would accept any step"
+                    ),
+                    "use e.g. 1e-12 (about 1e-6 of a typical deflection)",
+                ));
+            }
             Ok(Method::DormandPrince { rtol, atol })
         }
         SolverName::Rk4 => {

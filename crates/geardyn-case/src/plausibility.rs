@@ -1,0 +1,133 @@
+//! Plausibility ranges (issue 16, class 2): values that are valid numbers but describe no gear
+//! pair the model holds for. They are refused up front with the physical reason, instead of
+//! making the solver grind for minutes and then blame its tolerances.
+
+use crate::error::InvalidKey;
+use crate::schema::invalid;
+
+/// Module range, mm. 0.05 mm: the finest instrument gears; 100 mm: the largest mill and
+/// kiln gears (ISO 54 lists preferred modules 0.05 … 100 mm). Outside it a case is almost
+/// always a unit slip (m given in metres, or in µm).
+pub const MODULE_RANGE_MM: (f64, f64) = (0.05, 100.0);
+
+/// Face width as multiples of the module. A tooth narrower than 0.1 m is a foil, not a tooth
+/// (the stiffness per unit face width of every model assumes a plane slice of a solid tooth);
+/// one wider than 200 m bends like a shaft (ISO 6336-1 design practice keeps b/m ≲ 30–40).
+pub const FACE_WIDTH_RANGE_MODULES: (f64, f64) = (0.1, 200.0);
+
+/// Largest bearing friction coefficient. Rolling bearings run at μ ≈ 0.001–0.005 and plain
+/// bearings at 0.001–0.1 (boundary lubrication up to ~0.2); dry steel on steel peaks at ~0.8, so
+/// μ > 1 is no bearing (and a torque that overwhelms the drive: the run stalls).
+pub const MAX_BEARING_FRICTION: f64 = 1.0;
+
+/// Largest static tooth deflection δ0 = F_s/k̄ as a fraction of the module. Elastic tooth
+/// contact deflects by micrometres (δ0/m ~ 1e-3 at full rated load); δ0 > 0.1 m would press the
+/// teeth a tenth of a module into each other: far outside the linear elastic model.
+pub const MAX_DEFLECTION_MODULES: f64 = 0.1;
+
+/// `pair.module_mm` inside [`MODULE_RANGE_MM`].
+pub fn check_module(module_mm: f64) -> Result<f64, InvalidKey> {
+    let (lo, hi) = MODULE_RANGE_MM;
+    if (lo..=hi).contains(&module_mm) {
+        return Ok(module_mm);
+    }
+    Err(invalid(
+        "pair.module_mm",
+        module_mm,
+        &format!(
+            "the module must lie in {lo}–{hi} mm, the range of real spur gears (instrument to mill \
+             gears); the value looks like a unit slip"
+        ),
+        "give the module in millimetres, e.g. module_mm = 4",
+    ))
+}
+
+/// A wheel's face width b within [`FACE_WIDTH_RANGE_MODULES`] × the module.
+pub fn check_face_width(wheel: &str, face_width_mm: f64, module_mm: f64) -> Result<(), InvalidKey> {
+    let (lo, hi) = FACE_WIDTH_RANGE_MODULES;
+    let ratio = face_width_mm / module_mm;
+    if (lo..=hi).contains(&ratio) {
+        return Ok(());
+    }
+    Err(invalid(
+        &format!("{wheel}.face_width_mm"),
+        face_width_mm,
+        &format!(
+            "with pair.module_mm = {module_mm} the face width is {ratio:.3e} modules; a spur tooth's face \
+             width lies in {lo}–{hi} modules (narrower is a foil, wider bends like a shaft)"
+        ),
+        &format!(
+            "give {wheel}.face_width_mm between {:.4} and {:.4} mm, or check pair.module_mm",
+            lo * module_mm,
+            hi * module_mm
+        ),
+    ))
+}
+
+/// `bearing.friction_coefficient` at most [`MAX_BEARING_FRICTION`].
+pub fn check_bearing_friction(mu: f64) -> Result<(), InvalidKey> {
+    if mu <= MAX_BEARING_FRICTION {
+        return Ok(());
+    }
+    Err(invalid(
+        "bearing.friction_coefficient",
+        mu,
+        &format!(
+            "must be at most {MAX_BEARING_FRICTION}: rolling bearings run at 0.001–0.005, plain bearings \
+             at 0.001–0.2, dry steel on steel at ~0.8"
+        ),
+        "use e.g. 0.002 (rolling) or 0.05 (plain bearing), or 0 for none",
+    ))
+}
+
+/// The static deflection δ0 = F_s/k̄ of `operating.torque_nm` at most
+/// [`MAX_DEFLECTION_MODULES`] × the module.
+pub fn check_static_deflection(
+    torque_nm: f64,
+    static_force_n: f64,
+    mean_stiffness_n_per_m: f64,
+    module_m: f64,
+) -> Result<(), InvalidKey> {
+    let deflection = static_force_n.abs() / mean_stiffness_n_per_m;
+    if deflection <= MAX_DEFLECTION_MODULES * module_m {
+        return Ok(());
+    }
+    Err(invalid(
+        "operating.torque_nm",
+        torque_nm,
+        &format!(
+            "the static mesh force {static_force_n:.3e} N deflects the teeth by δ0 = F/k̄ = {:.3e} mm, \
+             {:.2e} modules; the elastic contact model holds for micrometres (at most {MAX_DEFLECTION_MODULES} \
+             module)",
+            deflection * 1e3,
+            deflection / module_m
+        ),
+        &format!(
+            "lower operating.torque_nm below {:.3e} N m (the teeth would break long before), or check its unit",
+            torque_nm.abs() * MAX_DEFLECTION_MODULES * module_m / deflection
+        ),
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_range_names_its_key_and_keeps_real_gears() {
+        assert!(check_module(4.0).is_ok() && check_module(0.05).is_ok() && check_module(100.0).is_ok());
+        for m in [1e-9, 1e9, 0.0, f64::NAN] {
+            assert_eq!(check_module(m).unwrap_err().key, "pair.module_mm", "{m}");
+        }
+        assert!(check_face_width("pinion", 20.0, 4.0).is_ok());
+        let e = check_face_width("gear", 1e-12, 4.0).unwrap_err();
+        assert_eq!(e.key, "gear.face_width_mm");
+        assert!(e.fix.contains("between 0.4000 and 800.0000 mm"), "{}", e.fix);
+        assert!(check_bearing_friction(0.002).is_ok());
+        assert_eq!(check_bearing_friction(2.0).unwrap_err().key, "bearing.friction_coefficient");
+        // Paper pair: F ≈ 3.4 kN on k̄ ≈ 4.6e8 N/m deflects 7 µm ≈ 0.002 m_n.
+        assert!(check_static_deflection(130.0, 3.4e3, 4.6e8, 4e-3).is_ok());
+        let e = check_static_deflection(1e30, 2.6e31, 4.6e8, 4e-3).unwrap_err();
+        assert_eq!(e.key, "operating.torque_nm");
+    }
+}
