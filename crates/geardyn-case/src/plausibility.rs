@@ -109,6 +109,39 @@ pub fn check_static_deflection(
     ))
 }
 
+/// A run without mean load needs backlash: with F_s = 0 and j = 0 the teeth rest exactly on
+/// the contact boundary δ = 0 (the model's tight mesh has one flank pair, no back-flank
+/// contact), so contact opens and closes at every step and the integration cannot proceed.
+pub fn check_mean_load(torque_nm: f64, static_force_n: f64, backlash_m: f64) -> Result<(), InvalidKey> {
+    if static_force_n != 0.0 || backlash_m > 0.0 {
+        return Ok(());
+    }
+    Err(invalid(
+        "operating.torque_nm",
+        torque_nm,
+        "with no mean load and pair.backlash_mm = 0 the teeth rest on the contact boundary and the \
+         contact opens and closes at every step",
+        "for a rattle study give pair.backlash_mm > 0 (e.g. 0.1: the run starts in the middle of the gap); \
+         otherwise give a mean torque (operating.torque_nm > 0)",
+    ))
+}
+
+/// The keys behind a solver failure, for its message: the solver settings, and the mean load
+/// when it is small against the mesh's scale.
+pub fn solver_context(s: &crate::schema::SimulationSection) -> String {
+    match s.solver() {
+        crate::schema::SolverName::Rk4 => format!(
+            "the simulation (simulation.solver = \"rk4\", simulation.step_s = {})",
+            s.step_s.map_or("T_n/40 (default)".to_string(), |h| format!("{h:e}"))
+        ),
+        crate::schema::SolverName::Dopri5 => format!(
+            "the simulation (simulation.solver = \"dopri5\", simulation.rtol = {}, simulation.atol = {})",
+            s.rtol.unwrap_or(1e-8),
+            s.atol.unwrap_or(1e-12)
+        ),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -14,6 +14,7 @@ use crate::channels::{row, Channel};
 use crate::error::{CaseError, CaseResult};
 use crate::geometry::GeometryReport;
 use crate::pipeline::Prepared;
+use crate::plausibility::solver_context;
 use crate::stiffness_report::{default_revolutions, StiffnessReport};
 use crate::summary::{DteStats, ForceStats, RunReport, Running, SolverReport, Summary};
 
@@ -78,7 +79,8 @@ pub fn simulate_observed<E>(
         written += 1;
         ControlFlow::Continue(())
     };
-    let stats = integrate_model(&p.model, &p.run, sink).map_err(CaseError::model("the simulation"))?;
+    let stats = integrate_model(&p.model, &p.run, sink)
+        .map_err(CaseError::model(solver_context(&p.case.simulation)))?;
     if let Some(e) = failure {
         return Err(RunError::Observer(e));
     }

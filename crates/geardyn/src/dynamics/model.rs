@@ -461,14 +461,17 @@ impl TorsionalModel {
     }
 
     /// The start of a run: nominal speeds (δ̇ = 0) and the static deflection δ0 = F_s/k(0) of the
-    /// static mesh force F_s = T_out(ω2)/rb2 at θ1 = 0.
+    /// static mesh force F_s = T_out(ω2)/rb2 at θ1 = 0. Without a mean load (F_s = 0) and with
+    /// backlash j > 0 (a rattle study), the start is the middle of the gap, δ0 = −j/2: the
+    /// equilibrium δ0 = 0 would sit on the contact boundary, where every step changes mode.
     pub fn initial_state(&self) -> [f64; 4] {
         let [r1, r2] = self.base_radius;
         let w1 = self.nominal_speed;
         let e = &self.transmission_error;
         let w2 = (r1 - e.slope(0.0)) * w1 / r2;
         let k0 = self.mesh.mesh_stiffness(0.0);
-        let delta0 = self.static_mesh_force() / k0;
+        let force = self.static_mesh_force();
+        let delta0 = if force == 0.0 && self.backlash > 0.0 { -0.5 * self.backlash } else { force / k0 };
         let theta2 = (-delta0 - e.value(0.0)) / r2;
         [0.0, theta2, w1, w2]
     }
