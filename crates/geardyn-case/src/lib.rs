@@ -42,6 +42,7 @@ pub mod pipeline;
 pub mod plausibility;
 pub mod run;
 pub mod schema;
+mod shape;
 pub mod simulation;
 pub mod stiffness;
 pub mod stiffness_report;

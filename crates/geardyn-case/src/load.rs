@@ -14,6 +14,7 @@ use toml::{Table, Value};
 use crate::error::{CaseError, CaseResult};
 use crate::limits::{read_text_bounded, MAX_CASE_FILE_BYTES};
 use crate::schema::Case;
+use crate::shape::check_sections;
 
 /// Pairs of keys of which a case gives at most one (SPEC §7). An override of one of them
 /// replaces the other when the other came from the case itself, so
@@ -53,7 +54,8 @@ impl LoadedCase {
         let path = path.into();
         let parse = |message: String| CaseError::Parse { path: path.clone(), message: with_hint(&message) };
         let table: Table = Table::try_from(value).map_err(|e| parse(e.to_string()))?;
-        let case = Case::deserialize(Value::Table(table)).map_err(|e| parse(e.to_string()))?;
+        let case = Case::deserialize(Value::Table(table.clone())).map_err(|e| parse(e.to_string()))?;
+        check_sections(&table, &case_table(&case))?;
         Ok(LoadedCase { case, path })
     }
 
@@ -131,10 +133,11 @@ pub fn parse_case(text: &str, path: &Path, overrides: &[String]) -> CaseResult<C
         message: with_hint(&e.to_string()),
     };
     let case: Case = toml::from_str(text).map_err(parse_error)?;
+    let table: Table = toml::from_str(text).map_err(parse_error)?;
     if overrides.is_empty() {
+        check_sections(&table, &case_table(&case))?;
         return Ok(case);
     }
-    let table: Table = toml::from_str(text).map_err(parse_error)?;
     apply_overrides(table, path, overrides)
 }
 
@@ -152,8 +155,10 @@ fn apply_overrides(mut table: Table, _path: &Path, overrides: &[String]) -> Case
 }
 
 fn deserialize_overridden(table: Table, overrides: &[String]) -> CaseResult<Case> {
-    Case::deserialize(Value::Table(table))
-        .map_err(|e| CaseError::Override { arg: overrides.join(" "), message: with_hint(&e.to_string()) })
+    let case = Case::deserialize(Value::Table(table.clone()))
+        .map_err(|e| CaseError::Override { arg: overrides.join(" "), message: with_hint(&e.to_string()) })?;
+    check_sections(&table, &case_table(&case))?;
+    Ok(case)
 }
 
 /// The parser's message and what to do about it.

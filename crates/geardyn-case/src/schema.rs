@@ -456,6 +456,34 @@ impl SimulationSection {
     }
 }
 
+/// The rack's tip round must fit the root clearance (ISO 53): ρf*(1 − sin α) ≤ hf* − ha*.
+/// A combination rule of four keys: the message names them all and the value of each that
+/// would make the rack fit.
+fn check_rack_tip_fits(pressure_angle_deg: f64, rack: &BasicRack) -> Result<(), InvalidKey> {
+    let sin = pressure_angle_deg.to_radians().sin();
+    let clearance = rack.dedendum_coef - rack.addendum_coef;
+    let need = rack.tip_radius_coef * (1.0 - sin);
+    // The library's tolerance: ISO 53's ρf* = 0.38 at 20° fills the clearance 0.25 to 0.0001.
+    if need <= clearance + 1e-3 {
+        return Ok(());
+    }
+    Err(invalid(
+        "pair.rack_tip_radius_coef",
+        rack.tip_radius_coef,
+        &format!(
+            "the rack's tip round must fit the root clearance: rack_tip_radius_coef × (1 − sin pressure_angle_deg) \
+             = {need:.4} must not exceed dedendum_coef − addendum_coef = {clearance:.4} (pair.pressure_angle_deg = \
+             {pressure_angle_deg}, pair.dedendum_coef = {}, pair.addendum_coef = {})",
+            rack.dedendum_coef, rack.addendum_coef
+        ),
+        &format!(
+            "lower pair.rack_tip_radius_coef to at most {:.4}, or raise pair.dedendum_coef to at least {:.4}",
+            (clearance / (1.0 - sin)).max(0.0),
+            rack.addendum_coef + need
+        ),
+    ))
+}
+
 /// Shapes of the `iso6336` stiffness.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -527,6 +555,7 @@ impl Case {
                 "the standard value is 0.38",
             )?,
         };
+        check_rack_tip_fits(p.pressure_angle_deg, &rack)?;
         let backlash_mm = non_negative("pair.backlash_mm", p.backlash_mm, "use 0 for a tight mesh")?;
         let (pinion, gear) = (self.pinion.wheel("pinion")?, self.gear.wheel("gear")?);
         for (name, w) in [("pinion", &pinion), ("gear", &gear)] {

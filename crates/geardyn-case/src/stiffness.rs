@@ -285,9 +285,41 @@ fn fault(i: usize, f: &crate::schema::FaultSection, geometry: &Geometry) -> Resu
                     "use a smaller depth, or a smaller angle_deg",
                 ));
             }
+            check_crack_along_tooth(&key, depth, angle, geometry)?;
             Ok(Fault::RootCrack { wheel, tooth, depth: depth * 1e-3, angle: angle.to_radians() })
         }
     }
+}
+
+/// A crack must stay inside the tooth in every direction. Across the tooth, q sin ν < h_c is
+/// checked against the centre line; along it, the crack's extent q cos ν must not pass the
+/// tooth's whole depth h = (ha* + hf*) m (a crack of 1000 mm at 0.0001° passes the first rule
+/// and leaves the tooth by a metre).
+fn check_crack_along_tooth(
+    key: &dyn Fn(&str) -> String,
+    depth_mm: f64,
+    angle_deg: f64,
+    geometry: &Geometry,
+) -> Result<(), InvalidKey> {
+    let pair = &geometry.pair;
+    let height_mm = (pair.rack.addendum_coef + pair.rack.dedendum_coef) * pair.module * 1e3;
+    let along = depth_mm * angle_deg.to_radians().cos();
+    if along <= height_mm {
+        return Ok(());
+    }
+    Err(invalid(
+        &key("depth_mm"),
+        depth_mm,
+        &format!(
+            "at {} = {angle_deg}° the crack runs {along:.3} mm along the tooth centre line, past the tooth's \
+             whole depth of {height_mm:.3} mm (a crack must stay inside the tooth in every direction)",
+            key("angle_deg")
+        ),
+        &format!(
+            "use a depth_mm of at most {:.3} mm at this angle, or a larger angle_deg (45 is typical)",
+            height_mm / angle_deg.to_radians().cos()
+        ),
+    ))
 }
 
 /// Reads a stiffness CSV (see the module text); `shown` is the path as the case gives it.
