@@ -144,7 +144,7 @@ fn bad_solver_settings_are_rejected_with_key_value_rule_and_fix() {
         &["simulation.solver=rk4", "simulation.step_s=1e-3"],
         &["simulation.step_s", "natural period", "T_n/40"],
     );
-    bad(&["simulation.rtol=0"], &["simulation.rtol = 0", "strictly between 0 and 1", "1e-8"]);
+    bad(&["simulation.rtol=0"], &["simulation.rtol = 0", "must lie in [1e-13, 1)", "1e-8"]);
     bad(&["simulation.rtol=-1e-8"], &["simulation.rtol"]);
     bad(&["simulation.atol=0"], &["simulation.atol = 0"]);
     bad(
