@@ -185,7 +185,7 @@ fn method(s: &SimulationSection, ctx: &RunContext) -> Result<Method, InvalidKey>
                 ));
             }
             let rtol = s.rtol.unwrap_or(1e-8);
-            if !(rtol >= MIN_RTOL && rtol < 1.0) {
+            if !(MIN_RTOL..1.0).contains(&rtol) {
                 return Err(invalid(
                     "simulation.rtol",
                     rtol,
