@@ -35,6 +35,7 @@ pub mod channels;
 pub mod dynamics;
 pub mod error;
 pub mod friction;
+pub mod friction_report;
 pub mod geometry;
 pub mod limits;
 pub mod load;
@@ -48,6 +49,11 @@ pub mod stiffness;
 pub mod stiffness_report;
 pub mod summary;
 pub mod sweep;
+
+/// The README's Rust examples, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;
 
 pub use analysis::{AnalysisSummary, RunAnalysis, RunAnalyzer};
 pub use channels::{channels, Channel};

@@ -184,7 +184,12 @@ fn method(s: &SimulationSection, ctx: &RunContext) -> Result<Method, InvalidKey>
                     "remove step_s (dopri5 is controlled by rtol and atol), or set solver = \"rk4\"",
                 ));
             }
-            let rtol = s.rtol.unwrap_or(1e-8);
+            let Method::DormandPrince { rtol: default_rtol, atol: default_atol } =
+                SolverOptions::default().method
+            else {
+                unreachable!("the library's default solver is Dormand–Prince")
+            };
+            let rtol = s.rtol.unwrap_or(default_rtol);
             if !(MIN_RTOL..1.0).contains(&rtol) {
                 return Err(invalid(
                     "simulation.rtol",
@@ -198,7 +203,7 @@ fn method(s: &SimulationSection, ctx: &RunContext) -> Result<Method, InvalidKey>
             }
             let atol = positive_key(
                 "simulation.atol",
-                s.atol.unwrap_or(1e-12),
+                s.atol.unwrap_or(default_atol),
                 "give the absolute tolerance in metres along the line of action, e.g. 1e-12",
             )?;
             if atol > MAX_ATOL_M {

@@ -15,12 +15,11 @@ use geardyn::signal::{
 use geardyn::signal::{Indicators, LineKind};
 use serde::Serialize;
 
+use crate::case::columns::read_columns;
 use crate::error::{CliError, CliResult};
-use crate::limits::{
-    is_too_large, too_large, BoundedReader, MAX_SIGNAL_FILE_BYTES, MAX_SIGNAL_LINE_BYTES, MAX_SPECTRAL_LINES,
-};
-use crate::output::{io_error, print_stdout, write_atomic};
-use crate::signal_plots;
+use crate::limits::MAX_SPECTRAL_LINES;
+use crate::output::{print_stdout, write_atomic};
+use crate::plot::signal;
 
 /// Arguments of `geardyn analyze`.
 #[derive(Debug, Args)]
@@ -128,8 +127,8 @@ pub fn run(args: &AnalyzeArgs) -> CliResult<()> {
     if let Some(dir) = &args.out {
         write_outputs(dir, &analysis, &json)?;
         if args.plot {
-            let time = signal_plots::SignalTrace { name: &args.column, values: &columns[0], fs: args.fs };
-            signal_plots::save_all(dir, "", &analysis, &time)?;
+            let time = signal::SignalTrace { name: &args.column, values: &columns[0], fs: args.fs };
+            signal::save_all(dir, "", &analysis, &time)?;
         }
     }
     Ok(())
@@ -170,55 +169,6 @@ fn check_line_count(harmonics: u32, sidebands: u32) -> CliResult<()> {
          sidebands)) is more than the {MAX_SPECTRAL_LINES} listed at most; lines above the Nyquist \
          frequency are not read anyway, so give fewer harmonics or sidebands (default 5 and 3)"
     )))
-}
-
-/// Reads the named columns of a CSV file with a header row, as numbers. Errors name the file,
-/// the line and the column; an unknown column lists the columns there are.
-pub fn read_columns(path: &Path, names: &[&str]) -> CliResult<Vec<Vec<f64>>> {
-    let file = std::fs::File::open(path).map_err(|source| io_error("read", path, source))?;
-    let file = BoundedReader::new(file, MAX_SIGNAL_FILE_BYTES, MAX_SIGNAL_LINE_BYTES);
-    let mut reader =
-        csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).flexible(true).from_reader(file);
-    let bad = |message: String| {
-        if is_too_large(&message) {
-            too_large(path, MAX_SIGNAL_FILE_BYTES, Some(MAX_SIGNAL_LINE_BYTES))
-        } else {
-            CliError::Usage(format!("`{}`: {message}", path.display()))
-        }
-    };
-    let header = reader.headers().map_err(|e| bad(format!("cannot read the header row: {e}")))?.clone();
-    let mut index = Vec::with_capacity(names.len());
-    for name in names {
-        match header.iter().position(|h| h == *name) {
-            Some(i) => index.push(i),
-            None => {
-                let list: Vec<&str> = header.iter().collect();
-                return Err(bad(format!("no column `{name}`; the columns are: {}", list.join(", "))));
-            }
-        }
-    }
-    let mut columns = vec![Vec::new(); names.len()];
-    for record in reader.records() {
-        let record = record.map_err(|e| bad(format!("cannot read a row: {e}")))?;
-        let line = record.position().map(|p| p.line()).unwrap_or(0);
-        for ((column, &i), name) in columns.iter_mut().zip(&index).zip(names) {
-            let cell = record.get(i).unwrap_or("");
-            match cell.parse::<f64>() {
-                Ok(v) if v.is_finite() => column.push(v),
-                _ => {
-                    return Err(bad(format!(
-                    "line {line}, column `{name}`: `{cell}` is not a finite number; fix or remove that row"
-                )))
-                }
-            }
-        }
-    }
-    if columns[0].is_empty() {
-        return Err(bad(
-            "the file has a header row but no data rows; give at least one revolution of samples".into(),
-        ));
-    }
-    Ok(columns)
 }
 
 /// Writes indicators.json and the CSV files into `dir`.

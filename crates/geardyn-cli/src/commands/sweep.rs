@@ -5,18 +5,16 @@
 use std::path::Path;
 
 use geardyn_case::schema::Case;
-use geardyn_case::{prepare, simulate, LoadedCase, SUMMARY_COLUMNS};
+use geardyn_case::{prepare, LoadedCase, SUMMARY_COLUMNS};
 
 use crate::error::{CliError, CliResult};
 use crate::output::print_stdout;
 use crate::sweep::{self, SweepOptions};
 
-/// Simulates one case and returns the summary scalars of its results row (missing or null ones
-/// stay empty in the CSV).
+/// Simulates one case and returns the summary scalars of its results row (the library's
+/// [`geardyn_case::sweep::summary_row`], the same for Python's sweeps).
 fn run_case(case: &Case, path: &Path) -> Result<Vec<(String, f64)>, String> {
-    let loaded = LoadedCase { case: case.clone(), path: path.to_path_buf() };
-    let run = prepare(&loaded).and_then(|p| simulate(&p)).map_err(|e| e.to_string())?;
-    Ok(run.summary.scalars().into_iter().filter_map(|(c, v)| Some((c.to_string(), v?))).collect())
+    geardyn_case::sweep::summary_row(&LoadedCase { case: case.clone(), path: path.to_path_buf() })
 }
 
 /// Runs the command and prints what it did; with `plot`, plots the results.
@@ -33,7 +31,7 @@ pub fn run(options: &SweepOptions, plot: Option<&Path>) -> CliResult<()> {
             .iter()
             .map(|v| v.split_once('=').map_or(v.as_str(), |(k, _)| k.trim()).to_string())
             .collect();
-        crate::sweep_plot::plot_results(&outcome.results, file, &keys, z1)?;
+        crate::plot::sweep::plot_results(&outcome.results, file, &keys, z1)?;
     }
     print_stdout(&format!(
         "geardyn sweep — {}: {} cases run now ({} ok, {} failed), {} already done; {} rows in {}\n",
@@ -43,15 +41,16 @@ pub fn run(options: &SweepOptions, plot: Option<&Path>) -> CliResult<()> {
         outcome.failed,
         outcome.skipped,
         outcome.rows,
-        outcome.results.display()
+        crate::output::tidy(&outcome.results)
     ));
+    print_stdout(&crate::output::wrote(&[plot]));
     if outcome.failed_rows > 0 {
         return Err(CliError::CasesFailed(format!(
             "{} of the {} cases in {} failed: their rows have status `failed` and the reason in the \
              `error` column (the other rows are complete; a re-run resumes and keeps them)",
             outcome.failed_rows,
             outcome.rows,
-            outcome.results.display()
+            crate::output::tidy(&outcome.results)
         )));
     }
     Ok(())

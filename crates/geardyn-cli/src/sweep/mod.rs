@@ -17,7 +17,7 @@ use crate::limits::{check_jobs, read_text_bounded, MAX_CASE_FILE_BYTES, MAX_SWEE
 use crate::output::check_free_space;
 use geardyn_case::load::parse_case;
 use geardyn_case::schema::Case;
-use geardyn_case::sweep::{expand, parse_vary, PlannedCase, Shard, Vary};
+use geardyn_case::sweep::{expand, parse_varies, row_of, PlannedCase, Shard, Vary};
 use store::{CaseResult, Manifest, SweepDir};
 
 /// What a sweep runs per case: the summary scalars `(column, value)` or the reason it failed.
@@ -71,15 +71,7 @@ pub fn run(
 ) -> CliResult<SweepOutcome> {
     let text = read_text_bounded(&options.case, MAX_CASE_FILE_BYTES, "read case file")?;
     parse_case(&text, &options.case, &options.overrides)?; // the base case must be well-formed
-    let varies = options.varies.iter().map(|v| parse_vary(v)).collect::<Result<Vec<_>, _>>()?;
-    for (i, v) in varies.iter().enumerate() {
-        if varies[..i].iter().any(|w| w.key == v.key) {
-            return Err(CliError::Usage(format!(
-                "--vary {}: the key is varied twice; give all its values in one --vary",
-                v.key
-            )));
-        }
-    }
+    let varies = parse_varies(&options.varies)?;
     check_case_count(&varies)?;
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let jobs = options.jobs.map_or(Ok(cores), |j| check_jobs(j, cores))?;
@@ -202,18 +194,7 @@ fn run_case(case: &PlannedCase, text: &str, options: &SweepOptions, runner: &Run
             .unwrap_or_else(|_| Err("internal error (panic) in this case; please report it".into())),
         Err(e) => Err(e.to_string()),
     };
-    let (status, error, scalars) = match outcome {
-        Ok(scalars) => ("ok", None, scalars),
-        Err(e) => ("failed", Some(e.replace('\n', " ")), Vec::new()),
-    };
-    CaseResult {
-        index: case.index,
-        id: case.id.clone(),
-        values: case.values.clone(),
-        status: status.into(),
-        error,
-        scalars,
-    }
+    row_of(case, outcome)
 }
 
 #[cfg(test)]
