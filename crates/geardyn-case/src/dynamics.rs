@@ -60,7 +60,7 @@ pub fn dynamics_options(case: &Case, geometry: &Geometry) -> CaseResult<Dynamics
         damping,
         friction,
         friction_smoothing,
-        bearing: bearing(case)?,
+        bearing: bearing(case, geometry)?,
         transmission_error: TransmissionError::default(),
         pitch_point_events: None,
     })
@@ -137,7 +137,7 @@ fn friction(case: &Case, geometry: &Geometry) -> CaseResult<(FrictionModel, Opti
     Ok((friction::friction_model(case, geometry)?, friction::smoothing(case)?))
 }
 
-fn bearing(case: &Case) -> Result<Option<BearingFriction>, InvalidKey> {
+fn bearing(case: &Case, geometry: &Geometry) -> Result<Option<BearingFriction>, InvalidKey> {
     let b = &case.bearing;
     let mu = non_negative(
         "bearing.friction_coefficient",
@@ -150,5 +150,6 @@ fn bearing(case: &Case) -> Result<Option<BearingFriction>, InvalidKey> {
     crate::plausibility::check_bearing_friction(mu)?;
     let r = required("bearing.radius_mm", b.radius_mm, "give the bearing friction radius in mm, e.g. 30")?;
     let r = positive("bearing.radius_mm", r, "give the bearing friction radius in mm, e.g. 30")?;
+    crate::plausibility::check_bearing_torque(mu, r * 1e-3, geometry.base_radius)?;
     Ok(Some(BearingFriction { coefficient: mu, radius: r * 1e-3 }))
 }

@@ -80,6 +80,42 @@ pub fn check_bearing_friction(mu: f64) -> Result<(), InvalidKey> {
     ))
 }
 
+/// Largest share of a wheel's torque its bearing friction may take: μ F r_bearing against the
+/// mesh torque F r_b (F the mesh force loads the bearing too), so the share is μ r_bearing / r_b
+/// whatever the load. At one half the bearing eats half the torque and the pair runs near a
+/// stall, where the speed collapses and the integration grinds (a found hang: μ = 1 on a
+/// 14-tooth wheel).
+pub const MAX_BEARING_TORQUE_SHARE: f64 = 0.5;
+
+/// The bearing friction torque of each wheel below [`MAX_BEARING_TORQUE_SHARE`] of its torque.
+pub fn check_bearing_torque(
+    mu: f64,
+    bearing_radius_m: f64,
+    base_radius_m: [f64; 2],
+) -> Result<(), InvalidKey> {
+    let rb = base_radius_m[0].min(base_radius_m[1]);
+    let share = mu * bearing_radius_m / rb;
+    if share < MAX_BEARING_TORQUE_SHARE {
+        return Ok(());
+    }
+    Err(invalid(
+        "bearing.friction_coefficient",
+        mu,
+        &format!(
+            "with bearing.radius_mm = {:.3} the bearing friction torque μ F r is {:.0} % of the mesh torque F r_b \
+             of the smaller wheel (base radius {:.3} mm); at {:.0} % or more the pair runs near a stall",
+            bearing_radius_m * 1e3,
+            share * 100.0,
+            rb * 1e3,
+            MAX_BEARING_TORQUE_SHARE * 100.0
+        ),
+        &format!(
+            "use bearing.friction_coefficient below {:.3} (rolling bearings: 0.001–0.005), or a smaller bearing.radius_mm",
+            MAX_BEARING_TORQUE_SHARE * rb / bearing_radius_m
+        ),
+    ))
+}
+
 /// The static deflection δ0 = F_s/k̄ of `operating.torque_nm` at most
 /// [`MAX_DEFLECTION_MODULES`] × the module.
 pub fn check_static_deflection(

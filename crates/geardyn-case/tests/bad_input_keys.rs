@@ -32,6 +32,8 @@ fn implausible_values_are_refused_with_their_key_before_any_run() {
         (&["simulation.solver=rk4", "simulation.step_s=1e-12"], "simulation.step_s"),
         (&["simulation.settle_revolutions=1e7"], "simulation.settle_revolutions"),
         (&["operating.torque_nm=0"], "operating.torque_nm"),
+        // The fuzzer's hang: a 14-tooth gear whose bearing friction takes 114 % of its torque.
+        (&["gear.teeth=14", "bearing.friction_coefficient=1.0"], "bearing.friction_coefficient"),
     ] {
         assert_eq!(key_of(sets), key, "{sets:?}");
     }
