@@ -4,6 +4,8 @@
 //! signal analysis. Statistics are accumulated while the samples stream past, so a run's memory
 //! does not grow with its duration unless the observer keeps the samples.
 
+use std::ops::ControlFlow;
+
 use geardyn::dynamics::{simulate as integrate_model, CoupledSample, Sample};
 use geardyn::solver::{Method, SolverStats};
 
@@ -12,6 +14,7 @@ use crate::channels::Channel;
 use crate::error::{CaseError, CaseResult};
 use crate::geometry::GeometryReport;
 use crate::pipeline::Prepared;
+use crate::plausibility::solver_context;
 use crate::stiffness_report::{default_revolutions, StiffnessReport};
 use crate::summary::{
     BearingForceStats, DteStats, ForceStats, RunReport, Running, SolverReport, Summary, WheelForce,
@@ -77,13 +80,15 @@ pub fn simulate_observed<E>(
     let mut row = Vec::new();
     let mut failure: Option<E> = None;
     let mut written = 0u64;
+    // An observer's error (a write that failed: disk full, file-size limit) ends the
+    // integration at once, so the run stops with that error instead of integrating on.
     let mut sink = |s: &CoupledSample| {
         if failure.is_some() {
-            return;
+            return ControlFlow::Break(());
         }
         if let Err(e) = observe(s) {
             failure = Some(e);
-            return;
+            return ControlFlow::Break(());
         }
         dte.push(s.base.mesh.dte);
         force.push(s.base.mesh.mesh_force);
@@ -99,12 +104,13 @@ pub fn simulate_observed<E>(
             }
         }
         written += 1;
+        ControlFlow::Continue(())
     };
     let stats = match &p.coupled {
         Some(c) => c.simulate(&p.run, sink),
         None => integrate_model(&p.model, &p.run, |s: &Sample| sink(&CoupledSample::from_torsional(*s))),
     }
-    .map_err(CaseError::model("the simulation"))?;
+    .map_err(CaseError::model(solver_context(&p.case.simulation)))?;
     if let Some(e) = failure {
         return Err(RunError::Observer(e));
     }

@@ -209,11 +209,11 @@ fn iso_shape(shape: Option<IsoShapeName>) -> IsoShape {
 
 /// Reads a stiffness CSV (see the module text); `shown` is the path as the case gives it.
 pub fn read_table(path: &Path, shown: &str) -> CaseResult<StiffnessTable> {
-    let text = std::fs::read_to_string(path).map_err(|source| CaseError::Io {
-        action: "read the stiffness table",
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = crate::limits::read_text_bounded(
+        path,
+        crate::limits::MAX_CASE_FILE_BYTES,
+        "read the stiffness table",
+    )?;
     let bad = |line: usize, rule: String| -> CaseError {
         invalid(
             "stiffness.file",

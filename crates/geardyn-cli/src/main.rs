@@ -9,6 +9,7 @@
 mod case;
 mod commands;
 mod error;
+mod limits;
 mod output;
 mod plot;
 mod report;
@@ -215,6 +216,7 @@ fn run(cli: Cli) -> CliResult<()> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    output::install_interrupt_cleanup();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -4,15 +4,23 @@
 use std::path::Path;
 
 use crate::error::{CliError, CliResult};
+use crate::limits::{is_too_large, too_large, BoundedReader, MAX_SIGNAL_FILE_BYTES, MAX_SIGNAL_LINE_BYTES};
 use crate::output::io_error;
 
 /// Reads the named columns of a CSV file with a header row, as numbers. Errors name the file,
 /// the line and the column; an unknown column lists the columns there are.
 pub fn read_columns(path: &Path, names: &[&str]) -> CliResult<Vec<Vec<f64>>> {
     let file = std::fs::File::open(path).map_err(|source| io_error("read", path, source))?;
+    let file = BoundedReader::new(file, MAX_SIGNAL_FILE_BYTES, MAX_SIGNAL_LINE_BYTES);
     let mut reader =
         csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).flexible(true).from_reader(file);
-    let bad = |message: String| CliError::Usage(format!("`{}`: {message}", path.display()));
+    let bad = |message: String| {
+        if is_too_large(&message) {
+            too_large(path, MAX_SIGNAL_FILE_BYTES, Some(MAX_SIGNAL_LINE_BYTES))
+        } else {
+            CliError::Usage(format!("`{}`: {message}", path.display()))
+        }
+    };
     let header = reader.headers().map_err(|e| bad(format!("cannot read the header row: {e}")))?.clone();
     let mut index = Vec::with_capacity(names.len());
     for name in names {

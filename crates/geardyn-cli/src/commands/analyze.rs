@@ -17,6 +17,7 @@ use serde::Serialize;
 
 use crate::case::columns::read_columns;
 use crate::error::{CliError, CliResult};
+use crate::limits::MAX_SPECTRAL_LINES;
 use crate::output::{print_stdout, write_atomic};
 use crate::plot::signal;
 
@@ -146,12 +147,28 @@ fn check_args(args: &AnalyzeArgs) -> CliResult<()> {
     if args.angle_column.is_none() {
         positive("--shaft-hz", args.shaft_hz.unwrap_or_default(), "the pinion rotation frequency in Hz")?;
     }
+    check_line_count(args.harmonics, args.sidebands)?;
     if let Some(a) = args.fault_angle_deg.filter(|a| !a.is_finite()) {
         return Err(CliError::Usage(format!(
             "--fault-angle-deg = {a}: give the faulty tooth's angle in degrees"
         )));
     }
     Ok(())
+}
+
+/// The lines listed, harmonics × (1 + 4 sidebands) (a pinion and a gear sideband on each side
+/// of every harmonic), must stay within [`MAX_SPECTRAL_LINES`]: checked before anything is
+/// allocated, so `--harmonics 1000000000` is a message, not an out-of-memory abort.
+fn check_line_count(harmonics: u32, sidebands: u32) -> CliResult<()> {
+    let lines = u64::from(harmonics) * (1 + 4 * u64::from(sidebands));
+    if lines <= MAX_SPECTRAL_LINES {
+        return Ok(());
+    }
+    Err(CliError::Usage(format!(
+        "--harmonics {harmonics} --sidebands {sidebands}: {lines} spectral lines (harmonics × (1 + 4 × \
+         sidebands)) is more than the {MAX_SPECTRAL_LINES} listed at most; lines above the Nyquist \
+         frequency are not read anyway, so give fewer harmonics or sidebands (default 5 and 3)"
+    )))
 }
 
 /// Writes indicators.json and the CSV files into `dir`.

@@ -11,7 +11,7 @@ use geardyn_case::{prepare, simulate_observed, Prepared, Run, RunError, Summary}
 
 use crate::error::{CliError, CliResult};
 use crate::output::timeseries::{CsvWriter, NpyWriter};
-use crate::output::{print_stdout, shown, write_atomic};
+use crate::output::{check_free_space, print_stdout, shown, timeseries_bytes, write_atomic};
 use crate::plot::response::{response_plot, Traces};
 
 /// Command-line switches of `simulate`.
@@ -102,6 +102,11 @@ fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
         true => Some(NpyWriter::create(&args.out.join("timeseries.npy"), count, names.len())?),
         false => None,
     };
+    check_free_space(
+        &args.out,
+        timeseries_bytes(count, names.len(), args.npy),
+        "the time series (timeseries.csv/.npy)",
+    )?;
     let progress = progress_bar(count);
     let mut plot = Traces::default();
     let mut values = Vec::with_capacity(names.len());

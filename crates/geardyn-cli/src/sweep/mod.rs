@@ -13,7 +13,8 @@ use rayon::prelude::*;
 use geardyn_case::CaseError;
 
 use crate::error::{CliError, CliResult};
-use crate::output::io_error;
+use crate::limits::{check_jobs, read_text_bounded, MAX_CASE_FILE_BYTES, MAX_SWEEP_CASES};
+use crate::output::check_free_space;
 use geardyn_case::load::parse_case;
 use geardyn_case::schema::Case;
 use geardyn_case::sweep::{expand, parse_varies, row_of, PlannedCase, Shard, Vary};
@@ -68,10 +69,12 @@ pub fn run(
     runner: &Runner,
     preflight: &Preflight,
 ) -> CliResult<SweepOutcome> {
-    let text =
-        std::fs::read_to_string(&options.case).map_err(|e| io_error("read case file", &options.case, e))?;
+    let text = read_text_bounded(&options.case, MAX_CASE_FILE_BYTES, "read case file")?;
     parse_case(&text, &options.case, &options.overrides)?; // the base case must be well-formed
     let varies = parse_varies(&options.varies)?;
+    check_case_count(&varies)?;
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let jobs = options.jobs.map_or(Ok(cores), |j| check_jobs(j, cores))?;
     let shard = options.shard.as_deref().map(Shard::parse).transpose()?.unwrap_or(Shard::ALL);
     let planned = expand(&varies);
     stop_if_every_case_fails(&text, options, &planned, &varies, preflight)?;
@@ -85,6 +88,8 @@ pub fn run(
     let mine: Vec<&PlannedCase> = planned.iter().filter(|c| shard.contains(c.index)).collect();
     let todo: Vec<&PlannedCase> = mine.iter().copied().filter(|c| !store.is_done(&c.id)).collect();
     let skipped = mine.len() - todo.len();
+    let estimate = CASE_FILE_BYTES * 2 * todo.len() as u64;
+    check_free_space(&options.out, estimate, "the sweep's case files and results.csv")?;
 
     let progress = indicatif::ProgressBar::new(todo.len() as u64);
     progress.set_style(
@@ -94,9 +99,8 @@ pub fn run(
         .expect("valid template"),
     );
     let failed = AtomicUsize::new(0);
-    let jobs = options.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.max(1))
+        .num_threads(jobs)
         .build()
         .map_err(|e| CliError::Usage(format!("cannot start {jobs} worker threads: {e}")))?;
     pool.install(|| {
@@ -115,6 +119,29 @@ pub fn run(
     let (results, rows, failed_rows) = store.assemble(&planned, shard, &varies, columns)?;
     let failed = failed.into_inner();
     Ok(SweepOutcome { ok: todo.len() - failed, failed, skipped, rows, failed_rows, results })
+}
+
+/// A generous size of one case's result file (`cases/cNNNNNN.json`: id, values, 24 scalars),
+/// bytes; its row in `results.csv` is smaller.
+const CASE_FILE_BYTES: u64 = 2048;
+
+/// The product of the value counts must stay within [`MAX_SWEEP_CASES`]; checked (without
+/// overflow) before the cases are expanded.
+fn check_case_count(varies: &[Vary]) -> CliResult<()> {
+    let total = varies.iter().try_fold(1u64, |n, v| n.checked_mul(v.values.len() as u64));
+    match total {
+        Some(n) if n <= MAX_SWEEP_CASES => Ok(()),
+        _ => {
+            let counts: Vec<String> =
+                varies.iter().map(|v| format!("{} ({})", v.key, v.values.len())).collect();
+            Err(CliError::Usage(format!(
+                "--vary {}: the product is {} cases, more than the {MAX_SWEEP_CASES} a sweep runs at most; \
+                 give fewer values, or split the sweep into several --out directories",
+                counts.join(" × "),
+                total.map_or("more than 2^64".to_string(), |n| n.to_string())
+            )))
+        }
+    }
 }
 
 /// Builds the first and the last case (without running them); when both fail for the same

@@ -2,7 +2,7 @@
 
 use crate::error::Result;
 use crate::mesh::{PairPosition, MAX_PAIRS};
-use crate::solver::{integrate, Context, SolverStats};
+use crate::solver::{integrate, Context, SinkFlow, SolverStats};
 use crate::stiffness::{Contact, Contacts};
 
 use super::bearing::to_housing;
@@ -122,32 +122,37 @@ impl CoupledModel {
     }
 
     /// Runs the model from its static equilibrium ([`CoupledModel::initial_state`]) at t = 0
-    /// through the settling time and calls `sink` with every output sample.
-    pub fn simulate(&self, run: &RunOptions, sink: impl FnMut(&CoupledSample)) -> Result<SolverStats> {
+    /// through the settling time and calls `sink` with every output sample; a sink may return
+    /// `ControlFlow::Break(())` to end the run at once ([`crate::solver::SinkFlow`]).
+    pub fn simulate<R: SinkFlow>(
+        &self,
+        run: &RunOptions,
+        sink: impl FnMut(&CoupledSample) -> R,
+    ) -> Result<SolverStats> {
         simulate_coupled(self, run, sink)
     }
 }
 
 /// [`CoupledModel::simulate`]: the solver is generic over the state size, so the layout's size
 /// (4, 8, 12 or 16 states) picks the instance.
-pub fn simulate_coupled(
+pub fn simulate_coupled<R: SinkFlow>(
     model: &CoupledModel,
     run: &RunOptions,
-    mut sink: impl FnMut(&CoupledSample),
+    mut sink: impl FnMut(&CoupledSample) -> R,
 ) -> Result<SolverStats> {
     let grid = run.grid()?;
     let mut sample = |t: f64, y: &[f64], ctx: &Context<MeshMode>| sink(&model.sample(t, y, ctx));
     match model.layout.states() {
-        4 => integrate::<_, _, 4>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
+        4 => integrate::<_, _, _, 4>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
             sample(t, y, c)
         }),
-        8 => integrate::<_, _, 8>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
+        8 => integrate::<_, _, _, 8>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
             sample(t, y, c)
         }),
-        12 => integrate::<_, _, 12>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
+        12 => integrate::<_, _, _, 12>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
             sample(t, y, c)
         }),
-        16 => integrate::<_, _, 16>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
+        16 => integrate::<_, _, _, 16>(model, 0.0, model.initial_array(), &grid, &run.solver, |t, y, c| {
             sample(t, y, c)
         }),
         other => unreachable!("no layout has {other} states"),
