@@ -70,10 +70,15 @@ pub struct InvalidKey {
 }
 
 impl CaseError {
-    /// The key path the error is about, when it is about one key.
+    /// The key path the error is about, when it is about one key: the key of an
+    /// [`InvalidKey`], or the `key.path` of the override `key.path=value` that failed (the
+    /// whole argument when it has no `=`).
     pub fn key(&self) -> Option<&str> {
         match self {
             CaseError::Invalid(k) => Some(&k.key),
+            CaseError::Override { arg, .. } => {
+                Some(arg.split_once('=').map_or(arg.as_str(), |(k, _)| k).trim())
+            }
             _ => None,
         }
     }
