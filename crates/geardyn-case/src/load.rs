@@ -48,10 +48,11 @@ impl LoadedCase {
     }
 
     /// A case from any serde value with the keys of SPEC §7 (e.g. a Python dict through JSON).
+    /// A `null` entry is an absent key (TOML has no null), so [`LoadedCase::to_value`] reads back.
     pub fn from_value(value: serde_json::Value, path: impl Into<PathBuf>) -> CaseResult<LoadedCase> {
         let path = path.into();
         let parse = |message: String| CaseError::Parse { path: path.clone(), message: with_hint(&message) };
-        let table: Table = Table::try_from(value).map_err(|e| parse(e.to_string()))?;
+        let table: Table = Table::try_from(without_nulls(value)).map_err(|e| parse(e.to_string()))?;
         let case = Case::deserialize(Value::Table(table)).map_err(|e| parse(e.to_string()))?;
         Ok(LoadedCase { case, path })
     }
@@ -71,6 +72,8 @@ impl LoadedCase {
             let value =
                 to_toml_value(value).map_err(|message| CaseError::Override { arg: arg.clone(), message })?;
             set_key(&mut table, &arg, key, value, &mut given)?;
+            // Checked after each value, as `--set`: the error names the one that broke it.
+            check_schema(&table, &arg)?;
         }
         let case = deserialize_overridden(
             table,
@@ -105,6 +108,19 @@ fn case_table(case: &Case) -> Table {
     match Value::try_from(case) {
         Ok(Value::Table(t)) => t,
         _ => unreachable!("a case serialises to a TOML table"),
+    }
+}
+
+/// The value with every `null` object entry removed: null stands for an absent key (what
+/// [`LoadedCase::to_value`] writes for an optional key that is not given).
+fn without_nulls(value: serde_json::Value) -> serde_json::Value {
+    use serde_json::Value as J;
+    match value {
+        J::Object(map) => J::Object(
+            map.into_iter().filter(|(_, v)| !v.is_null()).map(|(k, v)| (k, without_nulls(v))).collect(),
+        ),
+        J::Array(items) => J::Array(items.into_iter().map(without_nulls).collect()),
+        other => other,
     }
 }
 
@@ -146,12 +162,17 @@ fn apply_overrides(mut table: Table, _path: &Path, overrides: &[String]) -> Case
     let mut given = Vec::new();
     for arg in overrides {
         apply_override_tracked(&mut table, arg, &mut given)?;
-        Case::deserialize(Value::Table(table.clone())).map_err(|e| CaseError::Override {
-            arg: arg.clone(),
-            message: with_hint(&e.to_string().replace('\n', " ")),
-        })?;
+        check_schema(&table, arg)?;
     }
     deserialize_overridden(table, overrides)
+}
+
+/// The schema check after one override `arg`; its error names that override.
+fn check_schema(table: &Table, arg: &str) -> CaseResult<()> {
+    Case::deserialize(Value::Table(table.clone())).map(|_| ()).map_err(|e| CaseError::Override {
+        arg: arg.to_string(),
+        message: with_hint(&e.to_string().replace('\n', " ")),
+    })
 }
 
 fn deserialize_overridden(table: Table, overrides: &[String]) -> CaseResult<Case> {
@@ -271,4 +292,33 @@ fn parse_value(raw: &str) -> Value {
         .ok()
         .and_then(|mut t| t.remove("v"))
         .unwrap_or_else(|| Value::String(raw.to_string()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn paper() -> LoadedCase {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/paper-crack-35.toml");
+        LoadedCase::from_file(path, &[]).unwrap()
+    }
+
+    #[test]
+    fn to_value_and_to_toml_read_back_to_the_same_case() {
+        let case = paper();
+        let value = case.to_value();
+        assert!(value["pinion"]["inertia_kgm2"].is_null(), "an optional key that is not given is null");
+        assert_eq!(LoadedCase::from_value(value, &case.path).unwrap(), case);
+        assert_eq!(LoadedCase::from_toml(&case.to_toml(), &case.path, &[]).unwrap(), case);
+    }
+
+    #[test]
+    fn an_override_error_names_its_key_path() {
+        let e = paper().with_set(&["pinion.teeht=3".into()]).unwrap_err();
+        assert_eq!(e.key(), Some("pinion.teeht"), "{e}");
+        let e = paper().with_set(&["pinion.teeth".into()]).unwrap_err();
+        assert_eq!(e.key(), Some("pinion.teeth"), "{e}");
+        let e = paper().with_values(&[("fault.0.fraction".into(), serde_json::json!("x"))]).unwrap_err();
+        assert_eq!(e.key(), Some("fault.0.fraction"), "{e}");
+    }
 }
