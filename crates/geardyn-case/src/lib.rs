@@ -6,7 +6,8 @@
 //! - Conversions, each key checked with a [`CaseError`] naming the key, the value, the rule and
 //!   the fix: [`geometry`], [`stiffness`], [`friction`], [`dynamics`], [`simulation`].
 //! - Reports (the JSON of `geometry --json`, `stiffness --json`): [`GeometryReport`],
-//!   [`StiffnessReport`].
+//!   [`StiffnessReport`]; the `stiffness` command's mesh, report and k(θ1) curve: [`stiffness_study`];
+//!   the `friction` command's engagement and report: [`friction_study`].
 //! - The pipeline: [`prepare`] (case → geometry → mesh → model → run options), [`simulate`] and
 //!   [`simulate_observed`] (→ [`Run`] with its [`Summary`] and analysis), [`simulate_recorded`]
 //!   (every [`Channel`] in memory), and sweeps ([`sweep`]).
@@ -35,6 +36,7 @@ pub mod channels;
 pub mod dynamics;
 pub mod error;
 pub mod friction;
+pub mod friction_study;
 pub mod geometry;
 pub mod load;
 pub mod pipeline;
@@ -43,16 +45,19 @@ pub mod schema;
 pub mod simulation;
 pub mod stiffness;
 pub mod stiffness_report;
+pub mod stiffness_study;
 pub mod summary;
 pub mod sweep;
 
 pub use analysis::{AnalysisSummary, RunAnalysis, RunAnalyzer};
 pub use channels::{channels, Channel};
 pub use error::{CaseError, CaseResult, InvalidKey};
+pub use friction_study::{friction_study, FrictionReport, FrictionStudy};
 pub use geometry::{build_geometry, geometry_report, GeometryReport};
 pub use load::LoadedCase;
 pub use pipeline::{prepare, prepare_with, Prepared};
 pub use run::{simulate, simulate_observed, simulate_recorded, Recording, Run, RunError};
 pub use schema::Case;
 pub use stiffness_report::StiffnessReport;
+pub use stiffness_study::{stiffness_study, StiffnessCurve, StiffnessStudy};
 pub use summary::{Summary, SUMMARY_COLUMNS};

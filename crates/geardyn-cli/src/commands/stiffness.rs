@@ -17,11 +17,12 @@ use std::path::Path;
 
 use geardyn::{Geometry, MeshStiffness, StiffnessOptions};
 
-use crate::error::{CliError, CliResult};
+use crate::error::CliResult;
 use crate::output::{print_stdout, write_atomic};
 use crate::plot::{save, Band, Figure, Panel, Series};
 use geardyn_case::load::load_case;
-use geardyn_case::stiffness_report::{crack_table, default_revolutions, StiffnessReport, SAMPLES_PER_PERIOD};
+use geardyn_case::stiffness_report::{crack_table, StiffnessReport, SAMPLES_PER_PERIOD};
+use geardyn_case::{stiffness_study, StiffnessCurve};
 
 /// Command-line options of `geardyn stiffness`.
 #[derive(Debug, Clone, Default)]
@@ -41,25 +42,18 @@ pub struct StiffnessArgs {
 /// Runs the command.
 pub fn run(path: &Path, overrides: &[String], args: &StiffnessArgs) -> CliResult<()> {
     let loaded = load_case(path, overrides)?;
-    let geometry = geardyn_case::build_geometry(&loaded)?;
-    let options = loaded.case.stiffness_options(&loaded, &geometry)?;
-    let mesh = MeshStiffness::build(&geometry, &options).map_err(|source| CliError::Model {
-        context: format!("the mesh stiffness of `{}`", path.display()),
-        source,
-    })?;
-    let revolutions = span(&loaded.case, &geometry, args.revolutions)?;
-    let mut report =
-        StiffnessReport::new(&geometry, &mesh, &options.faults, revolutions, options.mean.is_some());
+    let study = stiffness_study(&loaded, args.revolutions)?;
+    let mut report = study.report.clone();
     if args.crack_table {
         let (wheel, tooth, angle) = loaded.case.crack_table_site();
         let ff = loaded.case.stiffness.fillet_foundation;
-        report.crack_table = Some(crack_table(&geometry, ff, wheel, tooth, angle)?);
+        report.crack_table = Some(crack_table(&study.geometry, ff, wheel, tooth, angle)?);
     }
     if let Some(out) = &args.out {
-        write_atomic(out, csv(&mesh, revolutions).as_bytes())?;
+        write_atomic(out, csv(&study.curve()).as_bytes())?;
     }
     if let Some(plot) = &args.plot {
-        save(&figure(&geometry, &mesh, &options, &report), plot)?;
+        save(&figure(&study.geometry, &study.mesh, &study.options, &report), plot)?;
     }
     if args.json {
         let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");
@@ -70,39 +64,15 @@ pub fn run(path: &Path, overrides: &[String], args: &StiffnessArgs) -> CliResult
     Ok(())
 }
 
-/// The span in pinion revolutions (see the module text).
-fn span(case: &geardyn_case::schema::Case, geometry: &Geometry, given: Option<f64>) -> CliResult<f64> {
-    if let Some(r) = given {
-        if !(r.is_finite() && r > 0.0 && r <= 1000.0) {
-            return Err(CliError::Usage(format!(
-                "--revolutions {r}: must be a number of pinion revolutions greater than 0 and at most 1000"
-            )));
-        }
-        return Ok(r);
-    }
-    Ok(default_revolutions(geometry, &case.faults(geometry)?))
-}
-
-/// The CSV text over the span.
-fn csv(mesh: &MeshStiffness, revolutions: f64) -> String {
-    let kin = mesh.kinematics;
-    let n = ((revolutions * f64::from(kin.teeth[0])).round() as usize).max(1) * SAMPLES_PER_PERIOD;
-    let span = revolutions * 2.0 * std::f64::consts::PI;
-    let mut out = String::from("theta1_rad,k_n_per_m,pairs");
-    for slot in 0..kin.slots {
-        let _ = write!(out, ",k_slot{slot}_n_per_m");
-    }
+/// The CSV text of the curve: θ1 with 9 decimals, stiffnesses with 7 significant digits.
+fn csv(curve: &StiffnessCurve) -> String {
+    let columns = curve.columns();
+    let mut out = columns.iter().map(|(name, _)| name.as_str()).collect::<Vec<_>>().join(",");
     out.push('\n');
-    for i in 0..=n {
-        let theta = i as f64 / n as f64 * span;
-        let c = mesh.contacts(theta);
-        let mut slots = vec![0.0; kin.slots];
-        for contact in c.as_slice() {
-            slots[contact.pair.slot] = contact.k;
-        }
-        let _ = write!(out, "{theta:.9},{:.6e},{}", c.total(), c.len);
-        for k in slots {
-            let _ = write!(out, ",{k:.6e}");
+    for i in 0..curve.theta1_rad.len() {
+        let _ = write!(out, "{:.9},{:.6e},{}", curve.theta1_rad[i], curve.k_n_per_m[i], curve.pairs[i]);
+        for k in &curve.k_slot_n_per_m {
+            let _ = write!(out, ",{:.6e}", k[i]);
         }
         out.push('\n');
     }
