@@ -40,7 +40,8 @@ def test_simulate_gives_the_cli_summary_and_timeseries(example, cli, tmp_path):
     for name, column in zip(header, columns):
         values = run[name]
         assert values.dtype == np.float64 and values.shape == column.shape, name
-        mismatch = np.flatnonzero(values != column)
+        # NaN where a pair slot is empty (mu, v_s): written `NaN`, equal as NaN.
+        mismatch = np.flatnonzero((values != column) & ~(np.isnan(values) & np.isnan(column)))
         assert mismatch.size == 0, f"{name}: {mismatch.size} samples differ, first at {mismatch[:3]}"
 
 

@@ -93,7 +93,7 @@ CASES = [
     ("stiffness-key-of-another-model", "stiffness", PAPER, ["stiffness.k_n_per_m=3e8"], "invalid",
      "stiffness.k_n_per_m"),
     ("stiffness-shape", "stiffness", PAPER, ["stiffness.model=iso6336", "stiffness.shape=triangle"],
-     "invalid", "stiffness.shape"),
+     "override", "stiffness.shape"),
     ("stiffness-table-without-file", "stiffness", PAPER, ["stiffness.model=table"], "invalid",
      "stiffness.file"),
     ("friction-coefficient-of-another-model", "friction", FRICTION, ["friction.model=xu_kahraman"],
@@ -104,7 +104,7 @@ CASES = [
      "friction.smoothing_velocity_m_s"),
     ("lubricant-viscosity", "friction", FRICTION_NO_MU, [EHL, "lubricant.dynamic_viscosity_mpa_s=-5"],
      "invalid", "lubricant.dynamic_viscosity_mpa_s"),
-    ("lubricant-both-viscosities", "friction", FRICTION_NO_MU, [EHL, "lubricant.kinematic_viscosity_mm2_s=27.2"],
+    ("lubricant-both-viscosities", "friction", FRICTION_NO_MU, [EHL, "lubricant.kinematic_viscosity_mm2_s=27.2", "lubricant.dynamic_viscosity_mpa_s=23.1"],
      "invalid", "lubricant.kinematic_viscosity_mm2_s"),
     ("lubricant-pressure-viscosity", "friction", FRICTION_NO_MU,
      [EHL, "lubricant.pressure_viscosity_per_gpa=-20"], "invalid", "lubricant.pressure_viscosity_per_gpa"),
@@ -121,7 +121,6 @@ TABLES = [
     ("table-negative", "theta1_deg,k_n_per_m\n0,5e8\n10,-4e8\n"),
     ("table-not-two-numbers", "theta1_deg,k_n_per_m\n0,5e8\n10;4e8\n"),
     ("table-header", "angle,k\n0,5e8\n"),
-    ("table-too-short", "theta1_deg,k_n_per_m\n0,5e8\n10,4e8\n"),
 ]
 
 
@@ -168,6 +167,18 @@ def test_bad_stiffness_tables_name_the_file_key(name, table, cli, tmp_path):
     overrides = ["stiffness.model=table", "stiffness.file=bad.csv"]
     error = python_error("stiffness", path, overrides)
     check(error, "invalid", "stiffness.file", cli_message(cli, "stiffness", path, overrides, tmp_path))
+
+
+def test_a_table_too_short_for_a_mesh_period_is_a_model_error(cli, tmp_path):
+    # The table reads fine; the mesh built from it cannot cover a period (a model error that
+    # names the span, not one key).
+    path = tmp_path / "case.toml"
+    path.write_text(PAPER)
+    (tmp_path / "bad.csv").write_text("theta1_deg,k_n_per_m\n0,5e8\n10,4e8\n")
+    overrides = ["stiffness.model=table", "stiffness.file=bad.csv"]
+    error = python_error("stiffness", path, overrides)
+    check(error, "model", None, cli_message(cli, "stiffness", path, overrides, tmp_path))
+    assert "must cover one mesh period" in str(error)
 
 
 def test_missing_files_are_io_errors(cli, tmp_path):

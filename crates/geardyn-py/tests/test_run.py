@@ -59,7 +59,7 @@ def test_a_run_pickles_to_identical_bits(run):
     again = pickle.loads(pickle.dumps(run))
     assert again.summary == run.summary and again.columns == run.columns
     for name in run.columns:
-        assert np.array_equal(again[name], run[name]), name
+        assert np.array_equal(again[name], run[name], equal_nan=True), name
     assert again.units == run.units
 
 

@@ -1,9 +1,9 @@
 """`sweep` equals `geardyn sweep`'s results.csv row for row — on threads and on a 2-worker Dask
 LocalCluster (the cases run in other processes, the Case travels pickled).
 
-Reference: results.csv of the CLI for the same case and --vary lists, read with pandas
-(`float_precision="round_trip"`: the CSV holds shortest round-trip numbers, so equality is
-exact).
+Reference: results.csv of the CLI for the same case and --vary lists. The CSV holds shortest
+round-trip numbers; read as text and parsed by Python's float() (correctly rounded; pandas'
+fast parser is not always), equality is exact.
 """
 
 import numpy as np
@@ -28,8 +28,20 @@ def cli_results(cli, tmp_path_factory):
     for v in VARY_CLI:
         args += ["--vary", v]
     cli(*args)
-    return pd.read_csv(out / "results.csv", float_precision="round_trip", keep_default_na=False,
-                       na_values=[""])
+    frame = pd.read_csv(out / "results.csv", dtype=str, keep_default_na=False)
+    return frame.apply(lambda column: column.map(number_or_text))
+
+
+def number_or_text(text):
+    if text == "":
+        return None
+    try:
+        return int(text)
+    except ValueError:
+        try:
+            return float(text)
+        except ValueError:
+            return text
 
 
 def same_rows(frame, reference):

@@ -19,7 +19,7 @@ from geardyn._geardyn import (
     Case,
     Run,
     __version__,
-    # friction,
+    friction,
     geometry,
     simulate,
     stiffness,

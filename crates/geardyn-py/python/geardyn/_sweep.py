@@ -95,7 +95,7 @@ def sweep(case: Any, vary: Mapping[str, VaryValues], jobs: Optional[int] = None,
         raise ValueError("sweep: give jobs= (threads) or executor=, not both")
     if jobs is not None and jobs < 1:
         raise ValueError(f"sweep: jobs = {jobs}: must be at least 1")
-    plan = _geardyn._sweep_plan(case, vary_arguments(vary))
+    plan = _geardyn._sweep_plan(vary_arguments(vary))
     keys = [k for k, _ in plan[0][1]] if plan else list(vary)
     if executor is None:
         workers = jobs or os.cpu_count() or 1
