@@ -23,9 +23,10 @@ def main():
     with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as cluster, \
             Client(cluster) as client:
         results = gd.sweep(case, vary=vary, executor=client.get_executor())
-    columns = ["fault.0.fraction", "status", "dte_m.peak_to_peak", "dynamic_factor",
-               "indicators.fm4", "indicators.na4"]
-    print(results[columns].to_string(index=False))
+    results["dte_p2p_um"] = results["dte_m.peak_to_peak"] * 1e6
+    columns = ["fault.0.fraction", "status", "dte_p2p_um", "dynamic_factor", "indicators.fm4",
+               "indicators.na4"]
+    print(results[columns].to_string(index=False, float_format="%.4g"))
 
 
 if __name__ == "__main__":  # worker processes import this file: run only in the parent

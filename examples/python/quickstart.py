@@ -24,16 +24,18 @@ cracked = gd.Case.from_file(ROOT / "examples" / "paper-crack-35.toml")
 
 runs = {"healthy": gd.simulate(healthy), "cracked 35 %": gd.simulate(cracked)}
 
-fig, ax = plt.subplots(figsize=(9, 4))
-for label, run in runs.items():
+fig, axes = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True, sharey=True)
+for ax, (label, run) in zip(axes, runs.items()):
     s = run.summary
+    fm4 = s["indicators"]["fm4"]
     print(f"{label:>13}: DTE peak-to-peak {s['dte_m']['peak_to_peak'] * 1e6:.3f} µm, "
-          f"dynamic factor {s['dynamic_factor']:.4f}, FM4 {s['indicators']['fm4']}")
-    ax.plot(run["t_s"], run["dte_m"] * 1e6, label=label, linewidth=0.8)
-ax.set_xlabel("time t (s)")
-ax.set_ylabel("dynamic transmission error δ (µm)")
-ax.set_title("Seed pair (z = 19/34) at its Table 1 operating point")
-ax.legend()
+          f"dynamic factor {s['dynamic_factor']:.4f}, "
+          f"FM4 {'n/a (at the numerical floor)' if fm4 is None else f'{fm4:.2f}'}")
+    ax.plot(run["t_s"], run["dte_m"] * 1e6, linewidth=0.6)
+    ax.set_title(label, loc="left", fontsize=10)
+    ax.set_ylabel("DTE δ (µm)")
+axes[-1].set_xlabel("time t (s)")
+fig.suptitle("Seed pair (z = 19/34) at its Table 1 operating point: dynamic transmission error")
 fig.tight_layout()
 OUT.mkdir(parents=True, exist_ok=True)
 fig.savefig(OUT / "quickstart-dte.png", dpi=120)

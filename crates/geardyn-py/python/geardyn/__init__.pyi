@@ -1,0 +1,106 @@
+"""Type stubs of the geardyn package (SPEC §8). Units: case keys carry their engineering unit in
+the name (``module_mm``, ``speed_rpm``); every result is SI with its unit in its name."""
+
+from concurrent.futures import Executor
+from os import PathLike
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+import pandas as pd
+
+__version__: str
+
+_Path = Union[str, "PathLike[str]"]
+_Overrides = Union[Mapping[str, Any], Iterable[str]]
+_Array = npt.NDArray[np.float64]
+
+class CaseError(ValueError):
+    """Bad input: the CLI's message, and the key path, value, rule and fix where it is about
+    one key. ``kind``: "io", "parse", "override", "invalid", "model" or "usage"."""
+
+    key: Optional[str]
+    value: Optional[str]
+    rule: Optional[str]
+    fix: Optional[str]
+    kind: Optional[str]
+    def __init__(
+        self,
+        message: str,
+        key: Optional[str] = ...,
+        value: Optional[str] = ...,
+        rule: Optional[str] = ...,
+        fix: Optional[str] = ...,
+        kind: Optional[str] = ...,
+    ) -> None: ...
+
+class Case:
+    """A gear-pair case: the sections and keys of a case file (SPEC §7). Immutable; picklable."""
+
+    @staticmethod
+    def from_file(path: _Path, set: Optional[_Overrides] = ...) -> Case:
+        """Reads a TOML case file; ``set``: overrides as ``--set`` (dict or "key=value" list)."""
+    @staticmethod
+    def from_toml(text: str, base_path: Optional[_Path] = ..., set: Optional[_Overrides] = ...) -> Case:
+        """A case from TOML text; ``base_path`` names it and anchors the files it names."""
+    @staticmethod
+    def from_dict(case: Mapping[str, Any], base_path: Optional[_Path] = ...) -> Case:
+        """A case from a dict shaped like a case file (what ``to_dict`` returns)."""
+    def with_set(self, overrides: _Overrides) -> Case:
+        """A new case with overrides applied exactly as ``--set``: ``{"fault.0.fraction": 0.2}``
+        or ``["fault.0.fraction=0.2"]``."""
+    def to_dict(self) -> Dict[str, Any]:
+        """Every key (defaults included, None for optional keys not given), engineering units."""
+    def to_toml(self) -> str:
+        """The case as TOML text; reads back to the same case."""
+    @property
+    def path(self) -> str:
+        """Where the case came from (or the name given to text and dicts)."""
+
+class Run:
+    """A finished simulation: its channels (the columns of timeseries.csv) and summary."""
+
+    @property
+    def summary(self) -> Dict[str, Any]:
+        """summary.json as a dict (a new dict each access)."""
+    @property
+    def columns(self) -> List[str]:
+        """Channel names in column order: t_s, theta1_rad, ..., dte_m, mesh_force_n, ..."""
+    @property
+    def units(self) -> Dict[str, str]:
+        """SI unit of each channel ("s", "m", "N", "rad/s", "N m"; "1" for counts and codes)."""
+    def __getitem__(self, name: str) -> _Array:
+        """One channel: a read-only float64 array over the samples (shared, not copied)."""
+    def __contains__(self, name: object) -> bool: ...
+    def __len__(self) -> int:
+        """Number of samples."""
+    def keys(self) -> List[str]: ...
+    def to_pandas(self) -> pd.DataFrame:
+        """The channels as a DataFrame with the columns of timeseries.csv."""
+    def to_xarray(self) -> Any:
+        """An xarray.Dataset: coordinate ``t`` (s), each channel with ``attrs["units"]``."""
+
+def geometry(case: Case) -> Dict[str, Any]:
+    """The pair's geometry, as ``geardyn geometry --json`` (m, kg, kg m², s, Hz)."""
+
+def stiffness(case: Case, revolutions: Optional[float] = ...) -> Dict[str, Any]:
+    """The mesh stiffness report (``geardyn stiffness --json``, N/m) plus ``"curve"``:
+    ``{"theta1_rad", "k_n_per_m", "pairs", "k_slot{i}_n_per_m": float64 array}`` over
+    ``revolutions`` pinion revolutions (default one; one gear revolution with a gear fault)."""
+
+def friction(case: Case) -> Dict[str, Any]:
+    """The flank friction over one engagement, as ``geardyn friction --json``."""
+
+def simulate(case: Case) -> Run:
+    """Simulates the case as ``geardyn simulate``; releases the GIL while it integrates."""
+
+def sweep(
+    case: Union[Case, _Path],
+    vary: Mapping[str, Union[str, Sequence[Any]]],
+    jobs: Optional[int] = ...,
+    executor: Optional[Executor] = ...,
+) -> pd.DataFrame:
+    """The cartesian product of ``vary`` (the first key slowest; a list of values or the CLI's
+    "start:stop:count") run on ``jobs`` threads or on ``executor`` (any
+    concurrent.futures.Executor, e.g. a Dask client's ``get_executor()``); one row per case with
+    the columns of results.csv: case_id, status, the varied keys, the summary scalars, error."""
