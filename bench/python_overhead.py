@@ -45,7 +45,7 @@ def main():
         ("Python: gd.Case.from_file", timed(lambda: gd.Case.from_file(PAPER))),
         ("Python: gd.simulate(case) (channels → numpy)", timed(lambda: gd.simulate(case))),
         ("Python: one sweep case (summary only)",
-         timed(lambda: gd._geardyn._sweep_case(case, []))),
+         timed(lambda: gd._geardyn._sweep_case(case, 0, "c000000", []))),
         ("Python: gd.simulate(case).to_pandas()", timed(lambda: gd.simulate(case).to_pandas())),
     ]
     print(f"paper.toml, {REPEATS} runs each, Python {sys.version.split()[0]}\n")

@@ -48,7 +48,6 @@ impl LoadedCase {
     }
 
     /// A case from any serde value with the keys of SPEC §7 (e.g. a Python dict through JSON).
-    /// A `null` entry is an absent key (TOML has no null), so [`LoadedCase::to_value`] reads back.
     pub fn from_value(value: serde_json::Value, path: impl Into<PathBuf>) -> CaseResult<LoadedCase> {
         let path = path.into();
         let parse = |message: String| CaseError::Parse { path: path.clone(), message: with_hint(&message) };
@@ -103,16 +102,7 @@ impl LoadedCase {
     }
 }
 
-/// A case as a TOML table.
-fn case_table(case: &Case) -> Table {
-    match Value::try_from(case) {
-        Ok(Value::Table(t)) => t,
-        _ => unreachable!("a case serialises to a TOML table"),
-    }
-}
-
-/// The value with every `null` object entry removed: null stands for an absent key (what
-/// [`LoadedCase::to_value`] writes for an optional key that is not given).
+/// A JSON value with every `null` member removed (a key not given: TOML has no null).
 fn without_nulls(value: serde_json::Value) -> serde_json::Value {
     use serde_json::Value as J;
     match value {
@@ -121,6 +111,14 @@ fn without_nulls(value: serde_json::Value) -> serde_json::Value {
         ),
         J::Array(items) => J::Array(items.into_iter().map(without_nulls).collect()),
         other => other,
+    }
+}
+
+/// A case as a TOML table.
+fn case_table(case: &Case) -> Table {
+    match Value::try_from(case) {
+        Ok(Value::Table(t)) => t,
+        _ => unreachable!("a case serialises to a TOML table"),
     }
 }
 

@@ -2,10 +2,10 @@
 //! dicts and arrays. Each run releases the GIL while it integrates (`Python::detach`), so
 //! threads run cases side by side.
 
-use geardyn_case::sweep::{expand, parse_vary};
-use geardyn_case::{
-    friction_study, geometry_report, prepare, simulate_recorded, stiffness_study, LoadedCase, SUMMARY_COLUMNS,
-};
+use geardyn_case::friction_report::friction_analysis;
+use geardyn_case::stiffness_report::{stiffness_analysis, StiffnessCurve};
+use geardyn_case::sweep::{expand, parse_varies, run_planned, PlannedCase};
+use geardyn_case::{geometry_report, prepare, simulate_recorded, SUMMARY_COLUMNS};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -41,18 +41,20 @@ pub fn stiffness<'py>(
     revolutions: Option<f64>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let loaded = &case.loaded;
-    let (study, curve) = py
+    let (report, curve) = py
         .detach(|| {
-            stiffness_study(loaded, revolutions).map(|s| {
-                let curve = s.curve();
-                (s.report, curve)
-            })
+            let a = stiffness_analysis(loaded, revolutions, false)?;
+            Ok((StiffnessCurve::sample(&a.mesh, a.revolutions), a.report))
         })
+        .map(|(curve, report)| (report, curve))
         .or_raise(py)?;
-    let report = report_to_py(py, &study)?;
+    let report = report_to_py(py, &report)?;
     let arrays = PyDict::new(py);
-    for (name, values) in curve.columns() {
-        arrays.set_item(name, values.to_vec().into_pyarray(py))?;
+    let names = curve.column_names();
+    let pairs = curve.pairs.iter().map(|&n| n as f64).collect::<Vec<_>>();
+    let columns = [curve.theta1_rad, curve.k_n_per_m, pairs].into_iter().chain(curve.slots);
+    for (name, values) in names.into_iter().zip(columns) {
+        arrays.set_item(name, values.into_pyarray(py))?;
     }
     report.set_item("curve", arrays)?;
     Ok(report)
@@ -64,7 +66,7 @@ pub fn stiffness<'py>(
 #[pyfunction]
 pub fn friction<'py>(py: Python<'py>, case: &PyCase) -> PyResult<Bound<'py, PyAny>> {
     let loaded = &case.loaded;
-    let report = py.detach(|| friction_study(loaded).map(|s| s.report)).or_raise(py)?;
+    let report = py.detach(|| friction_analysis(loaded).map(|a| a.report)).or_raise(py)?;
     report_to_py(py, &report)
 }
 
@@ -81,46 +83,32 @@ pub fn simulate(py: Python<'_>, case: &PyCase) -> PyResult<PyRun> {
     PyRun::new(py, summary, names, units, recording.data)
 }
 
-/// Case ids with the (key, value text) overrides of each case.
-type SweepPlan = Vec<(String, Vec<(String, String)>)>;
+/// Case indices and ids with the (key, value text) overrides of each case.
+type SweepPlan = Vec<(usize, String, Vec<(String, String)>)>;
 
 /// The plan of a sweep: `[(case_id, [(key, value text), ...]), ...]` for `--vary`-style
 /// arguments (`"key=v1,v2"`, `"key=start:stop:count"`), the first varying slowest.
 #[pyfunction]
 pub fn _sweep_plan(py: Python<'_>, vary: Vec<String>) -> PyResult<SweepPlan> {
-    let varies = vary.iter().map(|v| parse_vary(v)).collect::<Result<Vec<_>, _>>().or_raise(py)?;
-    Ok(expand(&varies).into_iter().map(|c| (c.id, c.values)).collect())
+    let varies = parse_varies(&vary).or_raise(py)?;
+    Ok(expand(&varies).into_iter().map(|c| (c.index, c.id, c.values)).collect())
 }
 
-/// One case of a sweep: the base case with the case's values set, simulated without keeping
-/// samples. Returns `(status, [(column, value)], error)`: `("ok", scalars, None)` or
-/// `("failed", [], message)` — a failing case is a row, not an exception.
+/// One case of a sweep, run by the library as the CLI's sweep runs it (the case's values set
+/// on the base case, simulated without keeping samples). Returns `(status, [(column, value)],
+/// error)`: `("ok", scalars, None)` or `("failed", [], message)` — a failing case is a row.
 #[pyfunction]
 pub fn _sweep_case(
     py: Python<'_>,
     case: &PyCase,
+    index: usize,
+    id: String,
     values: Vec<(String, String)>,
-) -> (&'static str, Vec<(&'static str, f64)>, Option<String>) {
+) -> (String, Vec<(String, f64)>, Option<String>) {
     let loaded = &case.loaded;
-    py.detach(|| match run_sweep_case(loaded, &values) {
-        Ok(scalars) => ("ok", scalars, None),
-        Err(message) => ("failed", Vec::new(), Some(message.replace('\n', " "))),
-    })
-}
-
-fn run_sweep_case(
-    base: &LoadedCase,
-    values: &[(String, String)],
-) -> Result<Vec<(&'static str, f64)>, String> {
-    let sets: Vec<String> = values.iter().map(|(k, v)| format!("{k}={v}")).collect();
-    let outcome = std::panic::catch_unwind(|| {
-        let loaded = base.with_set(&sets)?;
-        let prepared = prepare(&loaded)?;
-        geardyn_case::simulate(&prepared)
-    })
-    .map_err(|_| "internal error (panic) in this case; please report it".to_string())?;
-    let run = outcome.map_err(|e| e.to_string())?;
-    Ok(run.summary.scalars().into_iter().filter_map(|(name, v)| v.map(|v| (name, v))).collect())
+    let planned = PlannedCase { index, id, values };
+    let row = py.detach(|| run_planned(loaded, &planned));
+    (row.status, row.scalars, row.error)
 }
 
 /// The summary scalars of a sweep row, in column order (the columns of results.csv after the

@@ -8,13 +8,14 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use geardyn::Geometry;
+use geardyn_case::friction_report::{
+    friction_analysis, FrictionAnalysis, FrictionCurve, FrictionReport, Range,
+};
 
 use crate::error::CliResult;
 use crate::output::{print_stdout, write_atomic};
 use crate::plot::{self, Band, Figure, Marker, Panel, Series};
 use crate::report::Table;
-use geardyn_case::friction_study::{friction_study, FrictionCurve, FrictionReport, Range};
-use geardyn_case::load::load_case;
 
 /// What `--plot`, `--out` and `--json` ask for.
 pub struct Outputs<'a> {
@@ -28,20 +29,19 @@ pub struct Outputs<'a> {
 
 /// Runs the command.
 pub fn run(path: &Path, overrides: &[String], outputs: Outputs<'_>) -> CliResult<()> {
-    let loaded = load_case(path, overrides)?;
-    let study = friction_study(&loaded)?;
-    let (curve, report) = (&study.curve, &study.report);
+    let loaded = geardyn_case::load::load_case(path, overrides)?;
+    let FrictionAnalysis { geometry, curve, report, operating } = friction_analysis(&loaded)?;
     if let Some(out) = outputs.out {
-        write_atomic(out, csv(curve, study.operating.pinion_speed).as_bytes())?;
+        write_atomic(out, csv(&curve, operating.pinion_speed).as_bytes())?;
     }
     if let Some(file) = outputs.plot {
-        plot::save(&figure(curve, &study.geometry, report), file)?;
+        plot::save(&figure(&curve, &geometry, &report), file)?;
     }
     if outputs.json {
-        let text = serde_json::to_string_pretty(report).expect("a report of finite numbers serialises");
+        let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");
         print_stdout(&format!("{text}\n"));
     } else {
-        print_stdout(&format!("geardyn friction — {}\n\n{}", path.display(), to_text(report)));
+        print_stdout(&format!("geardyn friction — {}\n\n{}", path.display(), to_text(&report)));
     }
     Ok(())
 }
@@ -52,9 +52,9 @@ fn csv(curve: &FrictionCurve, omega1: f64) -> String {
     let mut out = String::from("theta1_rad,t_s,pairs");
     for k in 0..curve.slots {
         let _ = write!(
-            out,
-            ",s_slot{k}_m,normal_force_slot{k}_n,sliding_velocity_slot{k}_m_s,mu_slot{k},friction_force_slot{k}_n"
-        );
+                out,
+                ",s_slot{k}_m,normal_force_slot{k}_n,sliding_velocity_slot{k}_m_s,mu_slot{k},friction_force_slot{k}_n"
+            );
     }
     out.push_str(",friction_torque_pinion_nm,friction_torque_gear_nm,friction_power_w\n");
     for m in &curve.samples {
@@ -81,7 +81,7 @@ fn csv(curve: &FrictionCurve, omega1: f64) -> String {
     out
 }
 
-/// The engagement plot: per-pair and mesh friction torques, μ and v_s against θ1.
+/// The plot of the engagement.
 fn figure(curve: &FrictionCurve, geometry: &Geometry, report: &FrictionReport) -> Figure {
     let p = &geometry.path;
     let mm = |s: f64| s * 1e3;
@@ -194,28 +194,24 @@ fn headroom(series: &[Series]) -> Option<(f64, f64)> {
     Some((r.min - 0.08 * span, r.max + 0.45 * span))
 }
 
-fn to_text(report: &FrictionReport) -> String {
+/// The report as a readable table.
+fn to_text(r: &FrictionReport) -> String {
     let mut t = Table::default();
     t.header("", "min", "max");
-    t.pair_row("friction coefficient μ", "", [report.mu.min, report.mu.max], 4);
-    t.pair_row(
-        "sliding velocity v_s",
-        "m/s",
-        [report.sliding_velocity_m_s.min, report.sliding_velocity_m_s.max],
-        4,
-    );
-    t.pair_row("pair normal force N", "N", [report.normal_force_n.min, report.normal_force_n.max], 2);
-    let r = |r: Range| [r.min, r.max];
-    t.pair_row("pair friction torque pinion", "N m", r(report.pair_friction_torque_pinion_nm), 4);
-    t.pair_row("pair friction torque gear", "N m", r(report.pair_friction_torque_gear_nm), 4);
-    t.pair_row("mesh friction torque pinion", "N m", r(report.friction_torque_pinion_nm), 4);
-    t.pair_row("mesh friction torque gear", "N m", r(report.friction_torque_gear_nm), 4);
+    t.pair_row("friction coefficient μ", "", [r.mu.min, r.mu.max], 4);
+    t.pair_row("sliding velocity v_s", "m/s", [r.sliding_velocity_m_s.min, r.sliding_velocity_m_s.max], 4);
+    t.pair_row("pair normal force N", "N", [r.normal_force_n.min, r.normal_force_n.max], 2);
+    let range = |r: Range| [r.min, r.max];
+    t.pair_row("pair friction torque pinion", "N m", range(r.pair_friction_torque_pinion_nm), 4);
+    t.pair_row("pair friction torque gear", "N m", range(r.pair_friction_torque_gear_nm), 4);
+    t.pair_row("mesh friction torque pinion", "N m", range(r.friction_torque_pinion_nm), 4);
+    t.pair_row("mesh friction torque gear", "N m", range(r.friction_torque_gear_nm), 4);
     t.blank();
-    t.row("mean coefficient μ_m", "", report.mean_coefficient, 4);
-    t.row("input power", "W", report.input_power_w, 2);
-    t.row("mean friction power loss", "W", report.mean_power_loss_w, 4);
-    t.row("mesh efficiency", "%", 100.0 * report.efficiency, 4);
-    if let (Some(hv), Some(e)) = (report.loss_factor_hv, report.efficiency_hv) {
+    t.row("mean coefficient μ_m", "", r.mean_coefficient, 4);
+    t.row("input power", "W", r.input_power_w, 2);
+    t.row("mean friction power loss", "W", r.mean_power_loss_w, 4);
+    t.row("mesh efficiency", "%", 100.0 * r.efficiency, 4);
+    if let (Some(hv), Some(e)) = (r.loss_factor_hv, r.efficiency_hv) {
         t.row("loss factor H_V", "", hv, 5);
         t.row("efficiency 1 − μ_m H_V", "%", 100.0 * e, 4);
     }
@@ -223,9 +219,9 @@ fn to_text(report: &FrictionReport) -> String {
     let _ = writeln!(
         out,
         "\nmodel {}, load shares from the {} stiffness (healthy teeth), {}",
-        report.model,
-        report.stiffness_model,
-        match report.smoothing_velocity_m_s {
+        r.model,
+        r.stiffness_model,
+        match r.smoothing_velocity_m_s {
             Some(v) => format!("direction tanh(v_s / {v} m/s)"),
             None => "direction sgn(v_s): reverses exactly at the pitch point".into(),
         }

@@ -20,9 +20,9 @@ use geardyn::{Geometry, MeshStiffness, StiffnessOptions};
 use crate::error::CliResult;
 use crate::output::{print_stdout, write_atomic};
 use crate::plot::{save, Band, Figure, Panel, Series};
-use geardyn_case::load::load_case;
-use geardyn_case::stiffness_report::{crack_table, StiffnessReport, SAMPLES_PER_PERIOD};
-use geardyn_case::{stiffness_study, StiffnessCurve};
+use geardyn_case::stiffness_report::{
+    stiffness_analysis, StiffnessAnalysis, StiffnessCurve, StiffnessReport, SAMPLES_PER_PERIOD,
+};
 
 /// Command-line options of `geardyn stiffness`.
 #[derive(Debug, Clone, Default)]
@@ -41,19 +41,14 @@ pub struct StiffnessArgs {
 
 /// Runs the command.
 pub fn run(path: &Path, overrides: &[String], args: &StiffnessArgs) -> CliResult<()> {
-    let loaded = load_case(path, overrides)?;
-    let study = stiffness_study(&loaded, args.revolutions)?;
-    let mut report = study.report.clone();
-    if args.crack_table {
-        let (wheel, tooth, angle) = loaded.case.crack_table_site();
-        let ff = loaded.case.stiffness.fillet_foundation;
-        report.crack_table = Some(crack_table(&study.geometry, ff, wheel, tooth, angle)?);
-    }
+    let loaded = geardyn_case::load::load_case(path, overrides)?;
+    let StiffnessAnalysis { geometry, options, mesh, report, revolutions } =
+        stiffness_analysis(&loaded, args.revolutions, args.crack_table)?;
     if let Some(out) = &args.out {
-        write_atomic(out, csv(&study.curve()).as_bytes())?;
+        write_atomic(out, csv(&StiffnessCurve::sample(&mesh, revolutions)).as_bytes())?;
     }
     if let Some(plot) = &args.plot {
-        save(&figure(&study.geometry, &study.mesh, &study.options, &report), plot)?;
+        save(&figure(&geometry, &mesh, &options, &report), plot)?;
     }
     if args.json {
         let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");
@@ -64,15 +59,14 @@ pub fn run(path: &Path, overrides: &[String], args: &StiffnessArgs) -> CliResult
     Ok(())
 }
 
-/// The CSV text of the curve: θ1 with 9 decimals, stiffnesses with 7 significant digits.
+/// The CSV text of the curve (k to 7 digits, θ1 to 1e-9 rad).
 fn csv(curve: &StiffnessCurve) -> String {
-    let columns = curve.columns();
-    let mut out = columns.iter().map(|(name, _)| name.as_str()).collect::<Vec<_>>().join(",");
+    let mut out = curve.column_names().join(",");
     out.push('\n');
-    for i in 0..curve.theta1_rad.len() {
-        let _ = write!(out, "{:.9},{:.6e},{}", curve.theta1_rad[i], curve.k_n_per_m[i], curve.pairs[i]);
-        for k in &curve.k_slot_n_per_m {
-            let _ = write!(out, ",{:.6e}", k[i]);
+    for (i, theta) in curve.theta1_rad.iter().enumerate() {
+        let _ = write!(out, "{theta:.9},{:.6e},{}", curve.k_n_per_m[i], curve.pairs[i]);
+        for slot in &curve.slots {
+            let _ = write!(out, ",{:.6e}", slot[i]);
         }
         out.push('\n');
     }

@@ -44,10 +44,10 @@ def vary_arguments(vary: Mapping[str, VaryValues]) -> List[str]:
     return args
 
 
-def run_case(case: Any, values: Sequence[Tuple[str, str]]) -> Dict[str, Any]:
+def run_case(case: Any, index: int, case_id: str, values: Sequence[Tuple[str, str]]) -> Dict[str, Any]:
     """Runs one planned case (the work item an executor receives; picklable arguments). Returns
     ``{"status": "ok"|"failed", "error": str|None, "scalars": {column: float}}``."""
-    status, scalars, error = _geardyn._sweep_case(case, list(values))
+    status, scalars, error = _geardyn._sweep_case(case, index, case_id, list(values))
     return {"status": status, "error": error, "scalars": dict(scalars)}
 
 
@@ -61,13 +61,13 @@ def _cell(text: str) -> Any:
     return text
 
 
-def _results_frame(plan: Sequence[Tuple[str, Sequence[Tuple[str, str]]]], keys: Sequence[str],
+def _results_frame(plan: Sequence[Tuple[int, str, Sequence[Tuple[str, str]]]], keys: Sequence[str],
                    results: Sequence[Dict[str, Any]]) -> Any:
     import pandas as pd
 
     columns = ["case_id", "status", *keys, *_geardyn.SWEEP_COLUMNS, "error"]
     rows = []
-    for (case_id, values), result in zip(plan, results):
+    for (_, case_id, values), result in zip(plan, results):
         row: Dict[str, Any] = {"case_id": case_id, "status": result["status"]}
         row.update({k: _cell(v) for k, v in values})
         row.update({c: result["scalars"].get(c, math.nan) for c in _geardyn.SWEEP_COLUMNS})
@@ -96,13 +96,13 @@ def sweep(case: Any, vary: Mapping[str, VaryValues], jobs: Optional[int] = None,
     if jobs is not None and jobs < 1:
         raise ValueError(f"sweep: jobs = {jobs}: must be at least 1")
     plan = _geardyn._sweep_plan(vary_arguments(vary))
-    keys = [k for k, _ in plan[0][1]] if plan else list(vary)
+    keys = [k for k, _ in plan[0][2]] if plan else list(vary)
     if executor is None:
         workers = jobs or os.cpu_count() or 1
         with ThreadPoolExecutor(max_workers=workers) as pool:
-            futures = [pool.submit(run_case, case, values) for _, values in plan]
+            futures = [pool.submit(run_case, case, *planned) for planned in plan]
             results = [f.result() for f in futures]
     else:
-        futures = [executor.submit(run_case, case, values) for _, values in plan]
+        futures = [executor.submit(run_case, case, *planned) for planned in plan]
         results = [f.result() for f in futures]
     return _results_frame(plan, keys, results)

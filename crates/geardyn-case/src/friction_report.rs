@@ -1,9 +1,7 @@
-//! The `friction` command's pipeline as one call: the quasi-static engagement of the seed's
-//! Fig. 3–4 (constant nominal speed and torque, the load shared by stiffness) sampled over a few
-//! mesh periods, and its report (`geardyn friction --json`, Python's `geardyn.friction`): per
-//! pair N, v_s, μ and the friction torques on pinion (arm s) and gear (arm L − s) over one
-//! engagement (A → E), the mean loss integrated exactly and compared with the Niemann/ISO loss
-//! factor H_V.
+//! The flank friction of a case over one engagement at constant speed and torque (the seed's
+//! Fig. 3–4): the quasi-static load sharing, N, v_s, μ, friction force and torques per pair
+//! (`geardyn friction`), and the report of `geardyn friction --json`: ranges over the tracked
+//! engagement, mean loss against the loss factor H_V.
 
 use geardyn::friction::loss::{mean_mesh_efficiency, tooth_loss_factor_of};
 use geardyn::friction::quasi_static::MeshFriction;
@@ -14,30 +12,30 @@ use serde::Serialize;
 
 use crate::error::{CaseError, CaseResult};
 use crate::friction::{friction_model, operating_point, smoothing};
+use crate::geometry::build_geometry;
 use crate::load::LoadedCase;
 use crate::schema::{Case, StiffnessModelName};
 
 /// Samples per mesh period of the curve.
 pub const SAMPLES_PER_PERIOD: usize = 1000;
 
-/// A case's quasi-static engagement: its geometry and operating point, the sampled curve and
-/// the report.
-pub struct FrictionStudy {
-    /// The pair's geometry.
+/// The friction of a case: its geometry, the sampled curve and the report.
+#[derive(Debug, Clone)]
+pub struct FrictionAnalysis {
+    /// The geometry.
     pub geometry: Geometry,
-    /// The nominal operating point (pinion speed, rad/s, and torque, N m).
-    pub operating: OperatingPoint,
-    /// The engagement sampled over a few mesh periods.
+    /// The curve over several mesh periods.
     pub curve: FrictionCurve,
     /// The report (`geardyn friction --json`).
     pub report: FrictionReport,
+    /// The operating point (nominal speed and torque).
+    pub operating: OperatingPoint,
 }
 
-/// Builds the mesh, the friction model and the quasi-static engagement of a case, samples it
-/// and reports it.
-pub fn friction_study(loaded: &LoadedCase) -> CaseResult<FrictionStudy> {
+/// The friction curve and report of a case.
+pub fn friction_analysis(loaded: &LoadedCase) -> CaseResult<FrictionAnalysis> {
     let case = &loaded.case;
-    let geometry = crate::build_geometry(loaded)?;
+    let geometry = build_geometry(loaded)?;
     let stiffness = case.stiffness_options(loaded, &geometry)?;
     let mesh = MeshStiffness::build(&geometry, &stiffness)
         .map_err(CaseError::model("the [stiffness] of the case cannot be built"))?;
@@ -48,24 +46,25 @@ pub fn friction_study(loaded: &LoadedCase) -> CaseResult<FrictionStudy> {
         .map_err(CaseError::model("the quasi-static engagement"))?;
     let curve = FrictionCurve::sample(&qs, &geometry);
     let report = FrictionReport::new(&qs, &curve, &geometry, &model, &operating, v_eps, case);
-    Ok(FrictionStudy { geometry, operating, curve, report })
+    Ok(FrictionAnalysis { geometry, curve, report, operating })
 }
 
 /// The sampled curve: θ1 ∈ [0, n φ_p) with n ≥ 3 mesh periods, so engagement 0 (which enters
 /// at θ1 = 0, s = s_A) is followed from A to E and the mesh over several periods.
+#[derive(Debug, Clone)]
 pub struct FrictionCurve {
     /// The mesh at each sample.
     pub samples: Vec<MeshFriction>,
     /// Mesh periods sampled.
     pub periods: usize,
-    /// Pair slots (⌈ε_α⌉).
+    /// Pair slots.
     pub slots: usize,
-    /// Angular pitch of the pinion 2π/z1, rad.
+    /// Angular pitch φ_p, rad.
     pub angular_pitch: f64,
 }
 
 impl FrictionCurve {
-    /// Samples the engagement at [`SAMPLES_PER_PERIOD`] points per mesh period.
+    /// Samples the engagement.
     pub fn sample(qs: &QuasiStatic<'_>, geometry: &Geometry) -> FrictionCurve {
         let phi = 2.0 * std::f64::consts::PI / f64::from(geometry.pair.pinion.teeth);
         let periods = (geometry.contact_ratio.ceil() as usize + 1).max(3);
@@ -112,7 +111,7 @@ pub struct Range {
 }
 
 impl Range {
-    /// The range of the values (∞, −∞ for none).
+    /// The range of some values.
     pub fn of(values: impl Iterator<Item = f64>) -> Range {
         values.fold(Range { min: f64::INFINITY, max: f64::NEG_INFINITY }, |r, v| Range {
             min: r.min.min(v),
