@@ -51,7 +51,7 @@ def main():
     print(f"paper.toml, {REPEATS} runs each, Python {sys.version.split()[0]}\n")
     print("| call | min (ms) | median (ms) |\n|---|---:|---:|")
     for name, (best, median) in rows:
-        print(f"| {name} | {best * 1e3:.1f} | {median * 1e3:.1f} |")
+        print(f"| {name} | {best * 1e3:.2f} | {median * 1e3:.2f} |")
 
 
 if __name__ == "__main__":
