@@ -94,7 +94,10 @@ impl Case {
                 }
             },
             M::Rectangular => self.rectangular(geometry)?,
-            M::PotentialEnergy => StiffnessModel::PotentialEnergy { fillet_foundation: s.fillet_foundation },
+            M::PotentialEnergy => StiffnessModel::PotentialEnergy {
+                fillet_foundation: s.fillet_foundation,
+                tooth_form: geardyn::ToothForm::Classic,
+            },
             M::Iso6336 => StiffnessModel::Iso6336 { shape: iso_shape(s.shape) },
             M::Table => {
                 let file = s.file.as_deref().ok_or_else(|| {
@@ -120,7 +123,10 @@ impl Case {
             }),
             (None, None, Some(_)) => {
                 let options = StiffnessOptions {
-                    model: StiffnessModel::PotentialEnergy { fillet_foundation: s.fillet_foundation },
+                    model: StiffnessModel::PotentialEnergy {
+                        fillet_foundation: s.fillet_foundation,
+                        tooth_form: geardyn::ToothForm::Classic,
+                    },
                     mean: None,
                     faults: vec![],
                 };

@@ -41,15 +41,16 @@ pub fn run(options: &SweepOptions, plot: Option<&Path>) -> CliResult<()> {
         outcome.failed,
         outcome.skipped,
         outcome.rows,
-        outcome.results.display()
+        crate::output::tidy(&outcome.results)
     ));
+    print_stdout(&crate::output::wrote(&[plot]));
     if outcome.failed_rows > 0 {
         return Err(CliError::CasesFailed(format!(
             "{} of the {} cases in {} failed: their rows have status `failed` and the reason in the \
              `error` column (the other rows are complete; a re-run resumes and keeps them)",
             outcome.failed_rows,
             outcome.rows,
-            outcome.results.display()
+            crate::output::tidy(&outcome.results)
         )));
     }
     Ok(())
