@@ -44,9 +44,9 @@ pub fn stiffness<'py>(
     let (report, curve) = py
         .detach(|| {
             let a = stiffness_analysis(loaded, revolutions, false)?;
-            Ok((StiffnessCurve::sample(&a.mesh, a.revolutions), a.report))
+            let curve = StiffnessCurve::sample(&a.mesh, a.revolutions);
+            Ok((a.report, curve))
         })
-        .map(|(curve, report)| (report, curve))
         .or_raise(py)?;
     let report = report_to_py(py, &report)?;
     let arrays = PyDict::new(py);
