@@ -74,6 +74,8 @@ impl LoadedCase {
             let value =
                 to_toml_value(value).map_err(|message| CaseError::Override { arg: arg.clone(), message })?;
             set_key(&mut table, &arg, key, value, &mut given)?;
+            // Checked after each value, as `--set`: the error names the one that broke it.
+            check_schema(&table, &arg)?;
         }
         let case = deserialize_overridden(
             table,
@@ -158,12 +160,17 @@ fn apply_overrides(mut table: Table, _path: &Path, overrides: &[String]) -> Case
     let mut given = Vec::new();
     for arg in overrides {
         apply_override_tracked(&mut table, arg, &mut given)?;
-        Case::deserialize(Value::Table(table.clone())).map_err(|e| CaseError::Override {
-            arg: arg.clone(),
-            message: with_hint(&e.to_string().replace('\n', " ")),
-        })?;
+        check_schema(&table, arg)?;
     }
     deserialize_overridden(table, overrides)
+}
+
+/// The schema check after one override `arg`; its error names that override.
+fn check_schema(table: &Table, arg: &str) -> CaseResult<()> {
+    Case::deserialize(Value::Table(table.clone())).map(|_| ()).map_err(|e| CaseError::Override {
+        arg: arg.to_string(),
+        message: with_hint(&e.to_string().replace('\n', " ")),
+    })
 }
 
 fn deserialize_overridden(table: Table, overrides: &[String]) -> CaseResult<Case> {
@@ -285,4 +292,33 @@ fn parse_value(raw: &str) -> Value {
         .ok()
         .and_then(|mut t| t.remove("v"))
         .unwrap_or_else(|| Value::String(raw.to_string()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn paper() -> LoadedCase {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/paper-crack-35.toml");
+        LoadedCase::from_file(path, &[]).unwrap()
+    }
+
+    #[test]
+    fn to_value_and_to_toml_read_back_to_the_same_case() {
+        let case = paper();
+        let value = case.to_value();
+        assert!(value["pinion"]["inertia_kgm2"].is_null(), "an optional key that is not given is null");
+        assert_eq!(LoadedCase::from_value(value, &case.path).unwrap(), case);
+        assert_eq!(LoadedCase::from_toml(&case.to_toml(), &case.path, &[]).unwrap(), case);
+    }
+
+    #[test]
+    fn an_override_error_names_its_key_path() {
+        let e = paper().with_set(&["pinion.teeht=3".into()]).unwrap_err();
+        assert_eq!(e.key(), Some("pinion.teeht"), "{e}");
+        let e = paper().with_set(&["pinion.teeth".into()]).unwrap_err();
+        assert_eq!(e.key(), Some("pinion.teeth"), "{e}");
+        let e = paper().with_values(&[("fault.0.fraction".into(), serde_json::json!("x"))]).unwrap_err();
+        assert_eq!(e.key(), Some("fault.0.fraction"), "{e}");
+    }
 }

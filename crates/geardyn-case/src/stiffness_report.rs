@@ -396,6 +396,13 @@ pub struct StiffnessCurve {
 }
 
 impl StiffnessCurve {
+    /// The column names, in the order of `geardyn stiffness --out`: `theta1_rad`, `k_n_per_m`,
+    /// `pairs`, then `k_slot{i}_n_per_m` per pair slot.
+    pub fn column_names(&self) -> Vec<String> {
+        let fixed = ["theta1_rad", "k_n_per_m", "pairs"].map(String::from);
+        fixed.into_iter().chain((0..self.slots.len()).map(|i| format!("k_slot{i}_n_per_m"))).collect()
+    }
+
     /// [`SAMPLES_PER_PERIOD`] samples per mesh period over `revolutions` pinion revolutions,
     /// both ends included.
     pub fn sample(mesh: &MeshStiffness, revolutions: f64) -> StiffnessCurve {

@@ -67,10 +67,7 @@ pub fn run(path: &Path, overrides: &[String], args: &StiffnessArgs) -> CliResult
 
 /// The CSV text of the curve (k to 7 digits, θ1 to 1e-9 rad).
 fn csv(curve: &StiffnessCurve) -> String {
-    let mut out = String::from("theta1_rad,k_n_per_m,pairs");
-    for slot in 0..curve.slots.len() {
-        let _ = write!(out, ",k_slot{slot}_n_per_m");
-    }
+    let mut out = curve.column_names().join(",");
     out.push('\n');
     for (i, theta) in curve.theta1_rad.iter().enumerate() {
         let _ = write!(out, "{theta:.9},{:.6e},{}", curve.k_n_per_m[i], curve.pairs[i]);

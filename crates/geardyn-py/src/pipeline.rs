@@ -1,0 +1,118 @@
+//! The module functions: the library pipeline called from Python, its results converted to
+//! dicts and arrays. Each run releases the GIL while it integrates (`Python::detach`), so
+//! threads run cases side by side.
+
+use geardyn_case::friction_report::friction_analysis;
+use geardyn_case::stiffness_report::{stiffness_analysis, StiffnessCurve};
+use geardyn_case::sweep::{expand, parse_varies, run_planned, PlannedCase};
+use geardyn_case::{geometry_report, prepare, simulate_recorded, SUMMARY_COLUMNS};
+use numpy::IntoPyArray;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use serde::Serialize;
+
+use crate::case::PyCase;
+use crate::convert::to_py;
+use crate::errors::OrRaise;
+use crate::run::PyRun;
+
+fn report_to_py<'py>(py: Python<'py>, report: &impl Serialize) -> PyResult<Bound<'py, PyAny>> {
+    let value = serde_json::to_value(report)
+        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("report does not serialise: {e}")))?;
+    to_py(py, &value)
+}
+
+/// The geometry of the pair, as `geardyn geometry --json` (SI units: m, kg, kg m², Hz, s).
+#[pyfunction]
+pub fn geometry<'py>(py: Python<'py>, case: &PyCase) -> PyResult<Bound<'py, PyAny>> {
+    let report = geometry_report(&case.loaded).or_raise(py)?;
+    report_to_py(py, &report)
+}
+
+/// The mesh stiffness report, as `geardyn stiffness --json` (N/m), plus `"curve"`: k(θ1) over
+/// the span as float64 arrays `theta1_rad`, `k_n_per_m`, `pairs`, `k_slot{i}_n_per_m` (the
+/// columns of `geardyn stiffness --out`). `revolutions`: the span in pinion revolutions
+/// (default one, or one gear revolution when a gear tooth is faulty).
+#[pyfunction]
+#[pyo3(signature = (case, revolutions=None))]
+pub fn stiffness<'py>(
+    py: Python<'py>,
+    case: &PyCase,
+    revolutions: Option<f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let loaded = &case.loaded;
+    let (report, curve) = py
+        .detach(|| {
+            let a = stiffness_analysis(loaded, revolutions, false)?;
+            let curve = StiffnessCurve::sample(&a.mesh, a.revolutions);
+            Ok((a.report, curve))
+        })
+        .or_raise(py)?;
+    let report = report_to_py(py, &report)?;
+    let arrays = PyDict::new(py);
+    let names = curve.column_names();
+    let pairs = curve.pairs.iter().map(|&n| n as f64).collect::<Vec<_>>();
+    let columns = [curve.theta1_rad, curve.k_n_per_m, pairs].into_iter().chain(curve.slots);
+    for (name, values) in names.into_iter().zip(columns) {
+        arrays.set_item(name, values.into_pyarray(py))?;
+    }
+    report.set_item("curve", arrays)?;
+    Ok(report)
+}
+
+/// The flank friction over one engagement at the nominal speed and torque, as
+/// `geardyn friction --json` (μ, v_s in m/s, forces in N, torques in N m, power in W, the mesh
+/// efficiency and the Niemann/ISO loss factor H_V).
+#[pyfunction]
+pub fn friction<'py>(py: Python<'py>, case: &PyCase) -> PyResult<Bound<'py, PyAny>> {
+    let loaded = &case.loaded;
+    let report = py.detach(|| friction_analysis(loaded).map(|a| a.report)).or_raise(py)?;
+    report_to_py(py, &report)
+}
+
+/// Simulates the case (as `geardyn simulate`) and returns the run: every channel in memory as
+/// float64 arrays, the summary as summary.json. The GIL is released while it integrates.
+#[pyfunction]
+pub fn simulate(py: Python<'_>, case: &PyCase) -> PyResult<PyRun> {
+    let loaded = &case.loaded;
+    let (run, recording) = py.detach(|| prepare(loaded).and_then(|p| simulate_recorded(&p))).or_raise(py)?;
+    let summary = serde_json::to_value(&run.summary)
+        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("summary does not serialise: {e}")))?;
+    let names = recording.channels.iter().map(|c| c.name.clone()).collect();
+    let units = recording.channels.iter().map(|c| c.unit.to_string()).collect();
+    PyRun::new(py, summary, names, units, recording.data)
+}
+
+/// Case indices and ids with the (key, value text) overrides of each case.
+type SweepPlan = Vec<(usize, String, Vec<(String, String)>)>;
+
+/// The plan of a sweep: `[(case_id, [(key, value text), ...]), ...]` for `--vary`-style
+/// arguments (`"key=v1,v2"`, `"key=start:stop:count"`), the first varying slowest.
+#[pyfunction]
+pub fn _sweep_plan(py: Python<'_>, vary: Vec<String>) -> PyResult<SweepPlan> {
+    let varies = parse_varies(&vary).or_raise(py)?;
+    Ok(expand(&varies).into_iter().map(|c| (c.index, c.id, c.values)).collect())
+}
+
+/// One case of a sweep, run by the library as the CLI's sweep runs it (the case's values set
+/// on the base case, simulated without keeping samples). Returns `(status, [(column, value)],
+/// error)`: `("ok", scalars, None)` or `("failed", [], message)` — a failing case is a row.
+#[pyfunction]
+pub fn _sweep_case(
+    py: Python<'_>,
+    case: &PyCase,
+    index: usize,
+    id: String,
+    values: Vec<(String, String)>,
+) -> (String, Vec<(String, f64)>, Option<String>) {
+    let loaded = &case.loaded;
+    let planned = PlannedCase { index, id, values };
+    let row = py.detach(|| run_planned(loaded, &planned));
+    (row.status, row.scalars, row.error)
+}
+
+/// The summary scalars of a sweep row, in column order (the columns of results.csv after the
+/// varied keys).
+pub fn sweep_columns() -> Vec<&'static str> {
+    SUMMARY_COLUMNS.to_vec()
+}
