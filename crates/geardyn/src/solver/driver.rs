@@ -74,6 +74,101 @@ impl<S: EventSystem<N>, const N: usize> Stepper<'_, S, N> {
         f
     }
 
+    /// Enters the segment the state is in (a mesh event): the new segment, its mode, and the
+    /// derivative there (the method restarts).
+    fn enter_segment(&mut self, t: f64, y: &[f64; N], ctx: &mut Context<S::Mode>) -> [f64; N] {
+        let sys = self.sys;
+        ctx.segment = sys.segment(sys.mesh_angle(t, y));
+        ctx.mode = sys.enter_segment(t, y, &ctx.segment, ctx.mode);
+        self.stats.mesh_events += 1;
+        self.eval(t, y, ctx)
+    }
+
+    /// The first try of a step from t: (h, landing on the segment end, reaching the end of the
+    /// run). A step predicted to pass the segment end is shortened to the time the quadratic
+    /// θ + θ̇τ + θ̈τ²/2 reaches it; RK4 takes two halves instead of a sliver before an event.
+    fn plan(&self, t: f64, y: &[f64; N], f: &[f64; N], h: f64, t_end: f64, end: f64) -> (f64, bool, bool) {
+        let sys = self.sys;
+        let remaining = t_end - t;
+        let mut h_try = h.min(remaining);
+        let mut to_end = h_try >= remaining;
+        let (rate, accel) = sys.mesh_rate(t, y, f);
+        let tau = time_to_angle(sys.mesh_angle(t, y), rate, accel, end);
+        let mut landing = false;
+        if tau <= h_try {
+            (h_try, landing, to_end) = (tau, true, false);
+        } else if !matches!(self.method, Method::DormandPrince { .. }) && tau < 2.0 * h_try {
+            (h_try, to_end) = (0.5 * tau, false);
+        }
+        (h_try, landing, to_end)
+    }
+
+    /// Lands a step on the segment end: Newton on the step size until θ is within `tol` of it
+    /// (θ is smooth within the segment). Returns whether the step lands.
+    #[allow(clippy::too_many_arguments)]
+    fn land(
+        &mut self,
+        (t, y, f): (f64, &[f64; N], &[f64; N]),
+        h_try: &mut f64,
+        step: &mut Taken<N>,
+        ctx: &Context<S::Mode>,
+        landing: bool,
+        tol: f64,
+    ) -> Result<bool> {
+        let sys = self.sys;
+        let mut theta1 = sys.mesh_angle(t + *h_try, &step.y1);
+        if !(landing || theta1 > ctx.segment.end + tol) {
+            return Ok(false);
+        }
+        let mut tries = 0;
+        while (theta1 - ctx.segment.end).abs() > tol {
+            tries += 1;
+            if tries > 8 {
+                return Err(Error::SolverFailed { t, reason: "a step could not land on a mesh event" });
+            }
+            let (w, _) = sys.mesh_rate(t + *h_try, &step.y1, &step.f1);
+            *h_try += (ctx.segment.end - theta1) / w;
+            *step = self.take(t, y, f, *h_try, ctx);
+            self.stats.redone_steps += 1;
+            theta1 = sys.mesh_angle(t + *h_try, &step.y1);
+        }
+        Ok(true)
+    }
+
+    /// Cuts a step back to a state event in it (the frozen mode's margin crossing zero, located
+    /// on the dense output) and redoes it exactly to the crossing. Returns whether there was one;
+    /// stops a run whose modes end as soon as they start (chattering).
+    fn cut_at_state_event(
+        &mut self,
+        (t, y, f): (f64, &[f64; N], &[f64; N]),
+        h_try: &mut f64,
+        step: &mut Taken<N>,
+        ctx: &Context<S::Mode>,
+        chatter: &mut u32,
+    ) -> Result<bool> {
+        let sys = self.sys;
+        let margin = sys.mode_margin(t + *h_try, &step.y1, ctx.mode);
+        if margin >= 0.0 {
+            return Ok(false);
+        }
+        let root = locate_crossing(sys, &step.dense, ctx.mode, t, t + *h_try, margin);
+        *h_try = root - t;
+        if *h_try > 0.0 {
+            *step = self.take(t, y, f, *h_try, ctx);
+            self.stats.redone_steps += 1;
+        } else {
+            *step = Taken { y1: *y, f1: *f, dense: Dense::hermite(t, 0.0, y, f, y, f), err: 0.0 };
+        }
+        *chatter = if *h_try <= 1e-9 * sys.time_scale() { *chatter + 1 } else { 0 };
+        if *chatter > MAX_CHATTER {
+            return Err(Error::SolverFailed {
+                t,
+                reason: "state events chatter: each new mode ends as soon as it starts",
+            });
+        }
+        Ok(true)
+    }
+
     /// The statistics of the run, with the event total.
     fn finish(mut self) -> SolverStats {
         self.stats.events = self.stats.mesh_events + self.stats.state_events;
@@ -148,23 +243,10 @@ where
         }
         if sys.mesh_angle(t, &y) >= ctx.segment.end - tol {
             // Arrived on the event by a step that ended for another reason.
-            ctx.segment = sys.segment(sys.mesh_angle(t, &y));
-            ctx.mode = sys.enter_segment(t, &y, &ctx.segment, ctx.mode);
-            st.stats.mesh_events += 1;
-            f = st.eval(t, &y, &ctx);
+            f = st.enter_segment(t, &y, &mut ctx);
             continue;
         }
-        let remaining = t_end - t;
-        let mut h_try = h.min(remaining);
-        let mut to_end = h_try >= remaining;
-        let (rate, accel) = sys.mesh_rate(t, &y, &f);
-        let tau = time_to_angle(sys.mesh_angle(t, &y), rate, accel, ctx.segment.end);
-        let mut landing = false;
-        if tau <= h_try {
-            (h_try, landing, to_end) = (tau, true, false);
-        } else if !adaptive && tau < 2.0 * h_try {
-            (h_try, to_end) = (0.5 * tau, false); // two halves instead of a sliver before the event
-        }
+        let (mut h_try, landing, mut to_end) = st.plan(t, &y, &f, h, t_end, ctx.segment.end);
         // (A last step shorter than that, left by rounding before the end, is still taken.)
         if !(h_try > 16.0 * f64::EPSILON * t.abs().max(sys.time_scale())) && !landing && !to_end {
             return Err(Error::SolverFailed { t, reason: "the step size fell below the time resolution" });
@@ -176,45 +258,13 @@ where
             continue;
         }
         let err = step.err;
-        // Land on the mesh event: Newton on the step size (θ is smooth within the segment).
-        let mut theta1 = sys.mesh_angle(t + h_try, &step.y1);
-        if landing || theta1 > ctx.segment.end + tol {
-            landing = true;
+        let mut landing = st.land((t, &y, &f), &mut h_try, &mut step, &ctx, landing, tol)?;
+        if landing {
             to_end = false;
-            let mut tries = 0;
-            while (theta1 - ctx.segment.end).abs() > tol {
-                tries += 1;
-                if tries > 8 {
-                    return Err(Error::SolverFailed { t, reason: "a step could not land on a mesh event" });
-                }
-                let (w, _) = sys.mesh_rate(t + h_try, &step.y1, &step.f1);
-                h_try += (ctx.segment.end - theta1) / w;
-                step = st.take(t, &y, &f, h_try, &ctx);
-                st.stats.redone_steps += 1;
-                theta1 = sys.mesh_angle(t + h_try, &step.y1);
-            }
         }
-        // A state event in the step: cut it back to the crossing.
-        let mut state_event = false;
-        let margin = sys.mode_margin(t + h_try, &step.y1, ctx.mode);
-        if margin < 0.0 {
-            let root = locate_crossing(sys, &step.dense, ctx.mode, t, t + h_try, margin);
-            h_try = root - t;
-            if h_try > 0.0 {
-                step = st.take(t, &y, &f, h_try, &ctx);
-                st.stats.redone_steps += 1;
-            } else {
-                step = Taken { y1: y, f1: f, dense: Dense::hermite(t, 0.0, &y, &f, &y, &f), err: 0.0 };
-            }
-            (state_event, landing, to_end) = (true, false, false);
-            // Guard against chattering: modes that end as soon as they start, at no progress.
-            chatter = if h_try <= 1e-9 * sys.time_scale() { chatter + 1 } else { 0 };
-            if chatter > MAX_CHATTER {
-                return Err(Error::SolverFailed {
-                    t,
-                    reason: "state events chatter: each new mode ends as soon as it starts",
-                });
-            }
+        let state_event = st.cut_at_state_event((t, &y, &f), &mut h_try, &mut step, &ctx, &mut chatter)?;
+        if state_event {
+            (landing, to_end) = (false, false);
         }
         let t1 = if to_end { t_end } else { t + h_try };
         while k < grid.count && grid.time(k) <= t1 {
@@ -234,10 +284,7 @@ where
             h = if landing || state_event || to_end { h.max(proposed) } else { proposed };
         }
         if landing {
-            ctx.segment = sys.segment(sys.mesh_angle(t, &y));
-            ctx.mode = sys.enter_segment(t, &y, &ctx.segment, ctx.mode);
-            st.stats.mesh_events += 1;
-            f = st.eval(t, &y, &ctx);
+            f = st.enter_segment(t, &y, &mut ctx);
         }
         if state_event {
             ctx.mode = sys.next_mode(t, &y, ctx.mode);
