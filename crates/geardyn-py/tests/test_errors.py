@@ -50,7 +50,7 @@ CASES = [
      ["fault.first.fraction=0.1"], "override", "fault.first.fraction"),
     ("set-misspelt-stiffness-key", "stiffness", PAPER, ["stiffness.modle=table"], "override", "stiffness.modle"),
     ("set-unknown-analysis-key", "simulate", PAPER, ["analysis.noise_sigma=1"], "override", "analysis.noise_sigma"),
-    ("set-unknown-signal", "simulate", PAPER, ['analysis.signal="force"'], "override", "analysis.signal"),
+    ("set-unknown-signal", "simulate", PAPER, ['analysis.signal="force"'], "invalid", "analysis.signal"),
     # Keys outside their rule.
     ("missing-module", "geometry", "[pair]\npressure_angle_deg = 20\n[operating]\nspeed_rpm = 1000\n", [],
      "invalid", "pair.module_mm"),
