@@ -143,18 +143,18 @@ fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
     write_atomic(&args.out.join("summary.json"), format!("{json}\n").as_bytes())?;
     if args.plot {
         response_plot(&p.case, p, &plot, &args.out)?;
-        analysis_plots(&run.analysis, &args.out)?;
+        analysis_plots(&run.analysis, &natural_frequencies(p), &args.out)?;
     }
     Ok(run.summary)
 }
 
 /// DIR/spectrum.{png,svg} (mesh harmonics and sidebands marked) and DIR/tsa.{png,svg} (the
 /// faulty tooth marked) of the run's analysis, when there is one.
-fn analysis_plots(run: &geardyn_case::RunAnalysis, dir: &Path) -> CliResult<()> {
+fn analysis_plots(run: &geardyn_case::RunAnalysis, natural_hz: &[f64], dir: &Path) -> CliResult<()> {
     let Some(a) = &run.analysis else { return Ok(()) };
     let name = "dte_m";
     for (stem, figure) in [
-        ("spectrum", crate::plot::signal::spectrum_figure(a, name)),
+        ("spectrum", crate::plot::signal::spectrum_figure(a, name, natural_hz)),
         ("tsa", crate::plot::signal::tsa_figure(a, name)),
     ] {
         for ext in ["png", "svg"] {
@@ -162,6 +162,18 @@ fn analysis_plots(run: &geardyn_case::RunAnalysis, dir: &Path) -> CliResult<()> 
         }
     }
     Ok(())
+}
+
+/// The natural frequencies the spectrum marks, Hz: the linear model's modes (mean mesh
+/// stiffness) of a lateral-torsional or drive-line run, √(k̄/m_e)/2π of the torsional one.
+fn natural_frequencies(p: &Prepared) -> Vec<f64> {
+    match &p.coupled {
+        Some(c) => c
+            .modes(geardyn::dynamics::ModeStiffness::Mean)
+            .map(|m| m.natural_frequencies_hz)
+            .unwrap_or_default(),
+        None => vec![p.model.natural_frequency() / std::f64::consts::TAU],
+    }
 }
 
 fn progress_bar(count: u64) -> Option<indicatif::ProgressBar> {

@@ -34,7 +34,7 @@ pub fn save_all(
 ) -> CliResult<Vec<PathBuf>> {
     let figures = [
         ("signal", time_figure(trace, analysis.shaft_hz)),
-        ("spectrum", spectrum_figure(analysis, trace.name)),
+        ("spectrum", spectrum_figure(analysis, trace.name, &[])),
         ("tsa", tsa_figure(analysis, trace.name)),
     ];
     let mut paths = Vec::new();
@@ -110,7 +110,9 @@ pub fn time_figure(trace: &SignalTrace, shaft_hz: f64) -> Figure {
 
 /// Amplitude spectrum in Hz with the mesh harmonics marked; the order spectrum in dB; a zoom on
 /// the first mesh harmonic with its pinion (and gear) sidebands marked.
-pub fn spectrum_figure(a: &Analysis, name: &str) -> Figure {
+/// `natural_hz`: natural frequencies of the model, marked on the linear spectrum (those within
+/// its range).
+pub fn spectrum_figure(a: &Analysis, name: &str, natural_hz: &[f64]) -> Figure {
     let harmonics =
         a.lines.iter().filter(|l| l.kind == LineKind::MeshHarmonic).map(|l| l.harmonic).max().unwrap_or(1);
     let f_max = ((harmonics as f64 + 0.5) * a.mesh_hz).min(*a.spectrum.frequency.last().unwrap_or(&1.0));
@@ -131,7 +133,14 @@ pub fn spectrum_figure(a: &Analysis, name: &str) -> Figure {
             a.spectrum.amplitude.iter().map(|v| v * scale).collect(),
             0,
         )],
-        markers: mesh_markers(a.shaft_hz),
+        markers: mesh_markers(a.shaft_hz)
+            .into_iter()
+            .chain(natural_hz.iter().enumerate().filter(|(_, f)| **f < f_max).map(|(i, &f)| Marker {
+                x: f,
+                label: format!("f_n{}", i + 1),
+                color: 3,
+            }))
+            .collect(),
         x_range: Some((0.0, f_max)),
         ..Panel::default()
     };
