@@ -751,7 +751,8 @@ pub struct AnalysisSection {
     /// Signal analysed. Default `dte` (the dynamic transmission error δ, SPEC §7).
     pub signal: AnalysisSignalName,
     /// RMS of white Gaussian sensor noise added to the analysed signal (not to
-    /// timeseries.csv), m. Default 0 (noise-free). A noise-free healthy mesh is periodic, so its
+    /// timeseries.csv), in the unit of that signal: m for the DTE (the key's name, kept for
+    /// compatibility), m/s² for an acceleration column. Default 0 (noise-free). A noise-free healthy mesh is periodic, so its
     /// difference signal is empty and FM4 undefined; with noise it is ≈ 3, as measured.
     pub sensor_noise_rms_m: f64,
     /// Seed of the noise (the same seed gives the same noise, on every machine). Default 1.

@@ -65,8 +65,12 @@ pub fn run(path: &Path, overrides: &[String], args: &SimulateArgs) -> CliResult<
     Ok(())
 }
 
-/// One line of the DTE's indicators (or why there are none) for the terminal.
+/// One line of the analysed signal's indicators (or why there are none) for the terminal.
 fn indicator_line(summary: &Summary) -> String {
+    let signal = match summary.analysis.as_ref().map(|a| &a.signal) {
+        Some(s) if !s.is_dte() => format!("`{}`", s.0),
+        _ => "the DTE".to_string(),
+    };
     let warnings = summary.analysis.as_ref().map_or(0, |a| a.warnings.len());
     let notes = if warnings > 0 {
         format!(" ({warnings} note(s) in summary.json → analysis.warnings)")
@@ -82,7 +86,7 @@ fn indicator_line(summary: &Summary) -> String {
         Some(v) => format!("{v:.4}"),
     };
     format!(
-        "indicators of the DTE (TSA): crest factor {}, kurtosis {}, FM0 {}, FM4 {}, NA4 {}, energy ratio {}{notes}\n",
+        "indicators of {signal} (TSA): crest factor {}, kurtosis {}, FM0 {}, FM4 {}, NA4 {}, energy ratio {}{notes}\n",
         value(i.crest_factor),
         value(i.kurtosis),
         value(i.fm0),
