@@ -146,10 +146,32 @@ impl Recording {
     }
 }
 
-/// Runs a prepared case and keeps every channel in memory.
+/// Most values (samples × channels, 8 bytes each) a recorded run may hold: 4 GB.
+pub const MAX_RECORDED_VALUES: u64 = 500_000_000;
+
+/// Runs a prepared case and keeps every channel in memory (at most [`MAX_RECORDED_VALUES`]
+/// values; a longer run is refused before it starts, naming the sample rate).
 pub fn simulate_recorded(p: &Prepared) -> CaseResult<(Run, Recording)> {
     let channels = p.channels();
-    let capacity = usize::try_from(p.sample_count()?).unwrap_or(0);
+    let count = p.sample_count()?;
+    let values = count.saturating_mul(channels.len() as u64);
+    if values > MAX_RECORDED_VALUES {
+        return Err(crate::schema::invalid(
+            "simulation.sample_rate_hz",
+            p.run.sample_rate,
+            &format!(
+                "a run kept in memory would hold {count} samples × {} channels = {:.1} GB, more than the \
+                 {:.0} GB a recorded run may take",
+                channels.len(),
+                values as f64 * 8e-9,
+                MAX_RECORDED_VALUES as f64 * 8e-9
+            ),
+            "lower the sample rate or the written duration (simulation.duration_s / revolutions), or stream the \
+             run to files with `geardyn simulate`",
+        )
+        .into());
+    }
+    let capacity = usize::try_from(count).unwrap_or(0);
     let mut data: Vec<Vec<f64>> = channels.iter().map(|_| Vec::with_capacity(capacity)).collect();
     let mut values = Vec::with_capacity(channels.len());
     let run = simulate_observed(p, |s| {

@@ -130,3 +130,18 @@ fn an_observer_error_stops_observing_and_is_returned() {
     assert!(matches!(r, Err(geardyn_case::RunError::Observer("disk full"))));
     assert_eq!(seen, 10);
 }
+
+/// Issue 16 class 1: a run kept in memory is bounded before anything is allocated; the error
+/// names the sample rate and says how big the run would be.
+#[test]
+fn a_recorded_run_too_large_for_memory_is_refused_up_front() {
+    let case = LoadedCase::from_file(
+        example("paper.toml"),
+        &["simulation.duration_s=100".into(), "simulation.sample_rate_hz=1e6".into()],
+    )
+    .unwrap();
+    let p = prepare(&case).unwrap();
+    let e = simulate_recorded(&p).unwrap_err();
+    assert_eq!(e.key(), Some("simulation.sample_rate_hz"), "{e}");
+    assert!(e.to_string().contains("GB"), "{e}");
+}
