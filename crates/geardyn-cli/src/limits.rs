@@ -35,7 +35,7 @@ pub fn read_text_bounded(path: &Path, limit: u64, what: &'static str) -> CliResu
 /// The error of a file past its size bound.
 pub fn too_large(path: &Path, limit: u64, max_line: Option<u64>) -> CliError {
     let line = max_line.map_or(String::new(), |n| format!(" or has a line longer than {}", human_bytes(n)));
-    CliError::Usage(format!(
+    CliError::usage(format!(
         "`{}` is larger than {}{line} (the bounds for this kind of file, so that a file that never \
          ends such as /dev/zero cannot fill memory); give a smaller file",
         path.display(),
@@ -98,7 +98,7 @@ pub fn is_too_large(message: &str) -> bool {
 pub fn check_jobs(jobs: usize, cores: usize) -> CliResult<usize> {
     let most = JOBS_PER_CORE * cores.max(1);
     if jobs == 0 || jobs > most {
-        return Err(CliError::Usage(format!(
+        return Err(CliError::usage(format!(
             "--jobs {jobs}: give 1 to {most} worker threads ({JOBS_PER_CORE} × the {cores} cores of \
              this machine; more threads only add memory and contention); omit --jobs for one per core"
         )));

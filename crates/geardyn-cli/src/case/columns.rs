@@ -18,7 +18,7 @@ pub fn read_columns(path: &Path, names: &[&str]) -> CliResult<Vec<Vec<f64>>> {
         if is_too_large(&message) {
             too_large(path, MAX_SIGNAL_FILE_BYTES, Some(MAX_SIGNAL_LINE_BYTES))
         } else {
-            CliError::Usage(format!("`{}`: {message}", path.display()))
+            CliError::usage(format!("`{}`: {message}", path.display()))
         }
     };
     let header = reader.headers().map_err(|e| bad(format!("cannot read the header row: {e}")))?.clone();

@@ -113,9 +113,11 @@ pub fn run(args: &AnalyzeArgs) -> CliResult<()> {
         sidebands: args.sidebands,
         ..AnalysisOptions::default()
     };
-    let analysis = analyze(&input, &options).map_err(|source| CliError::Model {
-        context: format!("cannot analyse column `{}` of `{}`", args.column, args.signal.display()),
-        source,
+    let analysis = analyze(&input, &options).map_err(|source| {
+        CliError::model(
+            format!("cannot analyse column `{}` of `{}`", args.column, args.signal.display()),
+            source,
+        )
     })?;
     let report = AnalysisReport::new(&analysis, &args.signal.display().to_string(), &args.column);
     let json = serde_json::to_string_pretty(&report).expect("a report of numbers serialises");
@@ -140,7 +142,7 @@ fn check_args(args: &AnalyzeArgs) -> CliResult<()> {
         if v.is_finite() && v > 0.0 {
             Ok(())
         } else {
-            Err(CliError::Usage(format!("{flag} = {v}: {what} must be a finite number greater than zero")))
+            Err(CliError::usage(format!("{flag} = {v}: {what} must be a finite number greater than zero")))
         }
     };
     positive("--fs", args.fs, "the sample rate in Hz")?;
@@ -149,7 +151,7 @@ fn check_args(args: &AnalyzeArgs) -> CliResult<()> {
     }
     check_line_count(args.harmonics, args.sidebands)?;
     if let Some(a) = args.fault_angle_deg.filter(|a| !a.is_finite()) {
-        return Err(CliError::Usage(format!(
+        return Err(CliError::usage(format!(
             "--fault-angle-deg = {a}: give the faulty tooth's angle in degrees"
         )));
     }
@@ -164,7 +166,7 @@ fn check_line_count(harmonics: u32, sidebands: u32) -> CliResult<()> {
     if lines <= MAX_SPECTRAL_LINES {
         return Ok(());
     }
-    Err(CliError::Usage(format!(
+    Err(CliError::usage(format!(
         "--harmonics {harmonics} --sidebands {sidebands}: {lines} spectral lines (harmonics × (1 + 4 × \
          sidebands)) is more than the {MAX_SPECTRAL_LINES} listed at most; lines above the Nyquist \
          frequency are not read anyway, so give fewer harmonics or sidebands (default 5 and 3)"

@@ -45,14 +45,14 @@ pub fn run(dirs: &[PathBuf], json: bool, plot: Option<&Path>) -> CliResult<()> {
 pub fn read_run(dir: &Path) -> CliResult<Run> {
     let file = dir.join("summary.json");
     let missing = |what: String| {
-        CliError::Usage(format!(
+        CliError::usage(format!(
             "`{}` {what}; `geardyn compare` reads the run directories that `geardyn simulate CASE --out {}` writes: run that first",
             file.display(),
             dir.display()
         ))
     };
     if !dir.is_dir() {
-        return Err(CliError::Usage(format!(
+        return Err(CliError::usage(format!(
             "`{}` is not a directory; give the --out directories of `geardyn simulate` runs",
             dir.display()
         )));
@@ -90,14 +90,14 @@ pub fn read_run(dir: &Path) -> CliResult<Run> {
 fn reanalyse(run: &Run) -> CliResult<RunAnalysis> {
     let file = run.dir.join("timeseries.csv");
     let Some(settings) = &run.analysis else {
-        return Err(CliError::Usage(format!(
+        return Err(CliError::usage(format!(
             "`{}` has no `analysis` settings; re-run `geardyn simulate CASE --out {}` to plot it",
             run.dir.join("summary.json").display(),
             run.dir.display()
         )));
     };
     if !file.is_file() {
-        return Err(CliError::Usage(format!(
+        return Err(CliError::usage(format!(
             "`{}` does not exist; `compare --plot` draws the runs from their time series: re-run \
              `geardyn simulate CASE --out {}`",
             file.display(),

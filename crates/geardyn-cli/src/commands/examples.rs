@@ -30,7 +30,7 @@ pub fn run(name: Option<&str>) -> CliResult<()> {
                     print_stdout(text);
                     Ok(())
                 }
-                None => Err(CliError::Usage(format!(
+                None => Err(CliError::usage(format!(
                     "there is no example `{wanted}`; run `geardyn examples` for the list"
                 ))),
             }

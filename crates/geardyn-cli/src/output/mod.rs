@@ -210,7 +210,7 @@ pub fn check_free_space(dir: &Path, estimate: u64, what: &str) -> CliResult<()> 
     if estimate <= free {
         return Ok(());
     }
-    Err(CliError::Usage(format!(
+    Err(CliError::usage(format!(
         "{what} needs about {} but the disk of `{}` has {} free; free some space, write to another \
          --out, or shorten the run (simulation.duration_s, simulation.sample_rate_hz)",
         human_bytes(estimate),
@@ -229,7 +229,7 @@ pub fn timeseries_bytes(rows: u64, cols: usize, npy: bool) -> u64 {
 
 /// An I/O error about `path`.
 pub fn io_error(action: &'static str, path: &Path, source: std::io::Error) -> CliError {
-    CliError::Io { action, path: path.to_path_buf(), source }
+    CliError::Case(geardyn_case::CaseError::Io { action, path: path.to_path_buf(), source })
 }
 
 /// Prints to stdout; a closed pipe ends the output quietly instead of panicking.

@@ -17,7 +17,7 @@ pub fn check_extension(path: &Path) -> CliResult<()> {
     match path.extension().and_then(|e| e.to_str()) {
         Some("png" | "svg") => Ok(()),
         _ => {
-            Err(CliError::Usage(format!("--plot {}: the plot file must end in .png or .svg", path.display())))
+            Err(CliError::usage(format!("--plot {}: the plot file must end in .png or .svg", path.display())))
         }
     }
 }

@@ -127,7 +127,7 @@ fn register_font() {
 pub fn save(figure: &Figure, path: &Path) -> CliResult<()> {
     register_font();
     let size = figure.size.unwrap_or((1200, 60 + 420 * figure.panels.len().max(1) as u32));
-    let fail = |e: String| CliError::Usage(format!("cannot draw the plot `{}`: {e}", path.display()));
+    let fail = |e: String| CliError::usage(format!("cannot draw the plot `{}`: {e}", path.display()));
     match path.extension().and_then(|e| e.to_str()) {
         Some("svg") => {
             let mut text = String::new();
@@ -149,7 +149,7 @@ pub fn save(figure: &Figure, path: &Path) -> CliResult<()> {
             }
             temp.commit()
         }
-        _ => Err(CliError::Usage(format!("plot file `{}` must end in .png or .svg", path.display()))),
+        _ => Err(CliError::usage(format!("plot file `{}` must end in .png or .svg", path.display()))),
     }
 }
 

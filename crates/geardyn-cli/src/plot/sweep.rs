@@ -23,7 +23,7 @@ struct Row {
 pub fn plot_results(results: &Path, file: &Path, varied: &[String], z1: u32) -> CliResult<()> {
     let rows = read_rows(results, varied)?;
     if rows.is_empty() {
-        return Err(CliError::Usage(format!(
+        return Err(CliError::usage(format!(
             "no successful case in `{}` to plot (the first varied key must be numeric)",
             results.display()
         )));
@@ -94,7 +94,7 @@ fn resonance_markers(rows: &[Row], x_key: &str, z1: u32) -> Vec<Marker> {
 }
 
 fn read_rows(results: &Path, varied: &[String]) -> CliResult<Vec<Row>> {
-    let bad = |e: csv::Error| CliError::Usage(format!("cannot read `{}`: {e}", results.display()));
+    let bad = |e: csv::Error| CliError::usage(format!("cannot read `{}`: {e}", results.display()));
     let mut reader = csv::Reader::from_path(results).map_err(bad)?;
     let header: Vec<String> = reader.headers().map_err(bad)?.iter().map(String::from).collect();
     let col = |name: &str| header.iter().position(|h| h == name);

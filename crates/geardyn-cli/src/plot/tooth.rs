@@ -22,7 +22,7 @@ pub fn tooth_figure(geometry: &Geometry, faults: &[Fault]) -> CliResult<Figure> 
     });
     let wheel = crack.map_or(WheelId::Pinion, |c| c.0);
     let outline = tooth_outline(geometry, wheel, POINTS, crack.map(|c| (c.2, c.3)))
-        .map_err(|source| CliError::Model { context: format!("the generated {wheel} tooth"), source })?;
+        .map_err(|source| CliError::model(format!("the generated {wheel} tooth"), source))?;
     let mm = |p: &[(f64, f64)], sign: f64| -> (Vec<f64>, Vec<f64>) {
         p.iter().map(|(x, y)| (sign * x * 1e3, y * 1e3)).unzip()
     };

@@ -102,7 +102,7 @@ pub fn run(
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
-        .map_err(|e| CliError::Usage(format!("cannot start {jobs} worker threads: {e}")))?;
+        .map_err(|e| CliError::usage(format!("cannot start {jobs} worker threads: {e}")))?;
     pool.install(|| {
         todo.par_iter().try_for_each(|case| {
             let result = run_case(case, &text, options, runner);
@@ -134,7 +134,7 @@ fn check_case_count(varies: &[Vary]) -> CliResult<()> {
         _ => {
             let counts: Vec<String> =
                 varies.iter().map(|v| format!("{} ({})", v.key, v.values.len())).collect();
-            Err(CliError::Usage(format!(
+            Err(CliError::usage(format!(
                 "--vary {}: the product is {} cases, more than the {MAX_SWEEP_CASES} a sweep runs at most; \
                  give fewer values, or split the sweep into several --out directories",
                 counts.join(" × "),
@@ -170,7 +170,7 @@ fn stop_if_every_case_fails(
     } else {
         "every case of the sweep fails the same way (the first and the last were checked)"
     };
-    Err(CliError::Usage(format!("{what}, so none was run and nothing was written: {}", CliError::from(a))))
+    Err(CliError::usage(format!("{what}, so none was run and nothing was written: {}", CliError::from(a))))
 }
 
 /// Whether two cases' errors have one cause shared by the whole sweep.

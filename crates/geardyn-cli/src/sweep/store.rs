@@ -79,7 +79,7 @@ impl SweepDir {
         let path = self.case_path(id);
         match std::fs::read_to_string(&path) {
             Ok(text) => serde_json::from_str(&text).map(Some).map_err(|e| {
-                CliError::Usage(format!(
+                CliError::usage(format!(
                     "`{}` is damaged ({e}); delete it to re-run that case",
                     path.display()
                 ))
@@ -149,7 +149,7 @@ fn lock_folder(root: &Path) -> CliResult<std::fs::File> {
         .map_err(|e| io_error("create the lock file", &path, e))?;
     match file.try_lock_exclusive() {
         Ok(true) => Ok(file),
-        Ok(false) => Err(CliError::Usage(format!(
+        Ok(false) => Err(CliError::usage(format!(
             "`{}` is in use by another running `geardyn sweep` (it holds `{}`); wait for it to end, \
              or give this sweep another --out directory (to split one sweep over several processes \
              use --shard i/N with one --out each)",
@@ -164,13 +164,13 @@ fn lock_folder(root: &Path) -> CliResult<std::fs::File> {
 fn check_same_sweep(root: &Path, path: &Path, manifest: &Manifest) -> CliResult<()> {
     let text = read_text_bounded(path, MAX_CASE_FILE_BYTES * 4, "read")?;
     let existing: Manifest = serde_json::from_str(&text).map_err(|e| {
-        CliError::Usage(format!(
+        CliError::usage(format!(
             "`{}` is not a geardyn sweep manifest ({e}); use another --out",
             path.display()
         ))
     })?;
     if existing != *manifest {
-        return Err(CliError::Usage(format!(
+        return Err(CliError::usage(format!(
             "`{}` holds a different sweep (case file, --set or --vary differ); resume it with the \
              same arguments, or use a new --out directory",
             root.display()
