@@ -4,6 +4,7 @@
 //! signal analysis. Statistics are accumulated while the samples stream past, so a run's memory
 //! does not grow with its duration unless the observer keeps the samples.
 
+use std::convert::Infallible;
 use std::ops::ControlFlow;
 
 use geardyn::dynamics::{simulate as integrate_model, CoupledSample, Sample};
@@ -39,6 +40,16 @@ pub enum RunError<E> {
     Observer(E),
 }
 
+impl RunError<Infallible> {
+    /// The case error of a run whose observer cannot fail.
+    pub fn into_case(self) -> CaseError {
+        match self {
+            RunError::Case(e) => e,
+            RunError::Observer(never) => match never {},
+        }
+    }
+}
+
 impl<E> From<CaseError> for RunError<E> {
     fn from(e: CaseError) -> Self {
         RunError::Case(e)
@@ -47,10 +58,7 @@ impl<E> From<CaseError> for RunError<E> {
 
 /// Runs a prepared case and returns its summary and analysis, keeping no samples.
 pub fn simulate(p: &Prepared) -> CaseResult<Run> {
-    simulate_observed(p, |_| Ok::<(), std::convert::Infallible>(())).map_err(|e| match e {
-        RunError::Case(e) => e,
-        RunError::Observer(never) => match never {},
-    })
+    simulate_observed(p, |_| Ok::<(), Infallible>(())).map_err(RunError::into_case)
 }
 
 /// Running statistics of the coupled model's added outputs.
@@ -179,12 +187,9 @@ pub fn simulate_recorded(p: &Prepared) -> CaseResult<(Run, Recording)> {
         for (column, v) in data.iter_mut().zip(&values) {
             column.push(*v);
         }
-        Ok::<(), std::convert::Infallible>(())
+        Ok::<(), Infallible>(())
     })
-    .map_err(|e| match e {
-        RunError::Case(e) => e,
-        RunError::Observer(never) => match never {},
-    })?;
+    .map_err(RunError::into_case)?;
     Ok((run, Recording { channels, data }))
 }
 
