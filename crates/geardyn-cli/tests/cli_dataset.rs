@@ -183,3 +183,37 @@ fn bad_specs_name_the_spec_key() {
     }
     assert!(!dir.path().join("o").exists(), "nothing is written for a bad spec");
 }
+
+#[test]
+fn the_shipped_specs_run_end_to_end() {
+    // (spec, records, channel, unit, samples per record: 0.25 s at 20 kHz, both ends)
+    let shipped = [
+        ("examples/dataset.toml", 45, "dte_m", "m", 5001),
+        ("examples/dataset-accelerometer.toml", 48, "sensor", "m/s^2", 5001),
+    ];
+    for (spec, records, channel, unit, samples) in shipped {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("o");
+        let said = run(&root().join(spec), &out, &["--jobs", "2"]);
+        assert!(said.contains(&format!("{records} records run now")), "{spec}: {said}");
+        let manifest: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("dataset.json")).unwrap()).unwrap();
+        assert_eq!(manifest["signal"]["channel"], channel, "{spec}");
+        assert_eq!(manifest["signal"]["unit"], unit, "{spec}");
+        let mut ids = Vec::new();
+        for bytes in files(&out).values() {
+            for b in batches(bytes) {
+                ids.extend(int64(&b, "record_id"));
+                let signal = b.column_by_name("signal").unwrap();
+                let list = signal.as_any().downcast_ref::<arrow_array::ListArray>().unwrap();
+                for i in 0..list.len() {
+                    assert_eq!(list.value(i).len(), samples, "{spec}: samples of a record");
+                }
+                let rates = b.column_by_name("sample_rate_hz").unwrap();
+                let rates = rates.as_any().downcast_ref::<arrow_array::Float64Array>().unwrap();
+                assert!(rates.values().iter().all(|&f| f == 20000.0), "{spec}: the signal's rate");
+            }
+        }
+        assert_eq!(ids, (0..records).collect::<Vec<i64>>(), "{spec}: every record once, in order");
+    }
+}

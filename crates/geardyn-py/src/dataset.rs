@@ -69,8 +69,11 @@ impl PyDataset {
         let per_chunk = ds.spec.records_per_chunk;
         let bytes = py
             .detach(move || -> CaseResult<Vec<u8>> {
-                let mine = ds.records.iter().filter(|r| chunk_of(r.index, per_chunk) == c);
-                let records = mine.map(|r| ds.run(r)).collect::<CaseResult<Vec<_>>>()?;
+                let mine: Vec<_> = ds.records.iter().filter(|r| chunk_of(r.index, per_chunk) == c).collect();
+                let mut records = Vec::with_capacity(mine.len());
+                for unit in ds.integration_units(&mine) {
+                    records.extend(ds.run_unit(&unit)?);
+                }
                 Ok(ds.encode(&records))
             })
             .or_raise(py)?;

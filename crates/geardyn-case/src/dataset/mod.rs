@@ -71,6 +71,15 @@ impl Dataset {
             let case = record::record_case(&self.base, &self.spec, label, r)?;
             let p = prepare(&case).map_err(|e| record::in_spec_terms(&self.spec, label, r, e))?;
             let channels = p.channels();
+            if self.spec.signal.channel == record::SENSOR_SIGNAL {
+                if p.sensor.is_none() {
+                    return Err(record::needs_sensor().into());
+                }
+                let sensor_rate = self.spec.signal.sample_rate_hz;
+                let written = p.sample_count()? as f64 * sensor_rate / p.run.sample_rate;
+                samples = samples.max(written.ceil() as u64);
+                continue;
+            }
             if !channels.iter().any(|c| c.name == self.spec.signal.channel) {
                 let names: Vec<&str> = channels.iter().map(|c| c.name.as_str()).collect();
                 return Err(crate::schema::invalid(
@@ -111,8 +120,39 @@ impl Dataset {
         record::run_record(&self.base, &self.spec, &self.labels[r.label as usize], r)
     }
 
+    /// `records` (in the order given) cut into units that share one integration: runs of
+    /// consecutive records with the same case, i.e. the same label and equal
+    /// [`record::record_overrides`] (the realisations and noise levels of one physical case,
+    /// unless a per-record seed enters the case: pitting, `seed_keys`).
+    pub fn integration_units<'a>(&self, records: &[&'a PlannedRecord]) -> Vec<Vec<&'a PlannedRecord>> {
+        let mut units: Vec<(Vec<serde_json::Value>, Vec<&'a PlannedRecord>)> = Vec::new();
+        for &r in records {
+            let label = &self.labels[r.label as usize];
+            let mut key: Vec<serde_json::Value> = vec![r.label.into()];
+            for (k, v) in record::record_overrides(&self.spec, label, r) {
+                key.extend([k.into(), v]);
+            }
+            match units.last_mut() {
+                Some((last, unit)) if *last == key => unit.push(r),
+                _ => units.push((key, vec![r])),
+            }
+        }
+        units.into_iter().map(|(_, unit)| unit).collect()
+    }
+
+    /// Runs records that share one integration (a unit of [`Dataset::integration_units`]);
+    /// the same records as [`Dataset::run`] of each.
+    pub fn run_unit(&self, unit: &[&PlannedRecord]) -> CaseResult<Vec<Record>> {
+        let Some(first) = unit.first() else { return Ok(Vec::new()) };
+        record::run_records(&self.base, &self.spec, &self.labels[first.label as usize], unit)
+    }
+
     /// The unit of the recorded channel.
     pub fn signal_unit(&self) -> String {
+        if self.spec.signal.channel == record::SENSOR_SIGNAL {
+            let sensor = prepare(&self.base).ok().and_then(|p| p.sensor);
+            return sensor.map_or(String::new(), |s| s.unit);
+        }
         crate::channels::channels(3)
             .into_iter()
             .chain(prepare(&self.base).map(|p| p.channels()).unwrap_or_default())
@@ -151,7 +191,8 @@ impl Dataset {
             "split": "group-wise: a group (group_id) is one label at one speed and one load; per label its groups are \
                       shuffled with the master seed and cut at the split fractions",
             "noise": "white Gaussian, σ = sqrt(var(signal) · 10^(−noise_snr_db/10)), seeded by noise_seed; \
-                      the indicators are those of the noisy signal",
+                      the indicators are those of the noisy signal; with signal.channel = \"sensor\" the signal is \
+                      the base case's [sensor] record and the noise its noise (noise_snr_db, else the sensor's own)",
             "labels": ds.labels,
             "columns": ds.columns(),
             "spec": ds.spec,

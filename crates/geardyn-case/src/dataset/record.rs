@@ -1,24 +1,35 @@
 //! One record: its case (the base case with the label's fault, the operating point, the
 //! record's seeds and the signal's rate), its run, its signal and its indicator columns.
 //!
-//! The stages, timed for the throughput bench: **integration** (`simulate_recorded`, the run's
-//! own analysis off), **sensor** (the recorded channel with white Gaussian noise at the record's
-//! SNR, as float32), **analysis** (the run's indicators of that noisy signal, the same analysis
-//! as `simulate` with `[analysis] sensor_noise_rms_m` = the noise RMS and `noise_seed` = the
-//! record's noise seed, so the indicators are those of the stored signal).
+//! The stages, timed for the throughput bench: **integration** (`prepare` and the run, its own
+//! analysis off), **sensor** (the noise-free signal with white Gaussian noise at the record's
+//! SNR, as float32), **analysis** (the run's indicators of that noisy signal, so the indicators
+//! are those of the stored signal).
+//!
+//! Two signals: a time-series channel of the run (`signal.channel = "dte_m"`, …) sampled at
+//! `signal.sample_rate_hz` (the simulation's rate), analysed as `simulate` does with
+//! `[analysis] sensor_noise_rms_m` = the noise RMS and `noise_seed` = the record's noise seed;
+//! or the base case's `[sensor]` (`signal.channel = "sensor"`): its channel through the housing
+//! resonance and the anti-alias filter, resampled to `signal.sample_rate_hz` (the sensor's
+//! rate), analysed as `[analysis] signal = "sensor"` does.
+//!
+//! Records that differ only in their noise (realisations and noise levels of one physical case
+//! whose case takes no per-record seed) share one integration ([`run_records`]): the noise is
+//! drawn after the run, so a record is the same whether it is integrated alone or shared.
 
 use std::time::{Duration, Instant};
 
-use geardyn::signal::GaussianNoise;
+use geardyn::signal::{GaussianNoise, SensorNoise, SensorRecord};
 use serde_json::{json, Value};
 
 use super::plan::{label_takes_seed, Label, PlannedRecord};
 use super::spec::{DatasetSpec, HEALTHY};
-use crate::analysis::{settings, DifferencedSignal, RunAnalyzer};
+use crate::analysis::{analyse_sensor, settings, DifferencedSignal, RunAnalyzer};
 use crate::error::{CaseError, CaseResult, InvalidKey};
 use crate::load::LoadedCase;
-use crate::pipeline::prepare;
-use crate::run::simulate_recorded;
+use crate::pipeline::{prepare, Prepared};
+use crate::run::{simulate, simulate_recorded, Recording, Run};
+use crate::sensor::SensorRun;
 
 /// A finished record.
 #[derive(Debug, Clone)]
@@ -79,7 +90,11 @@ pub fn record_overrides(spec: &DatasetSpec, label: &Label, r: &PlannedRecord) ->
     if let Some(v) = r.torque_nm {
         sets.push(("operating.torque_nm".into(), json!(v)));
     }
-    sets.push(("simulation.sample_rate_hz".into(), json!(spec.signal.sample_rate_hz)));
+    if spec.signal.channel == SENSOR_SIGNAL {
+        sets.push(("sensor.sample_rate_hz".into(), json!(spec.signal.sample_rate_hz)));
+    } else {
+        sets.push(("simulation.sample_rate_hz".into(), json!(spec.signal.sample_rate_hz)));
+    }
     sets.push(("analysis.signal".into(), json!(spec.signal.channel)));
     sets.push(("analysis.enabled".into(), json!(false)));
     for (key, seed) in spec.seed_keys.iter().zip(&r.key_seeds) {
@@ -106,7 +121,7 @@ pub fn spec_key(spec: &DatasetSpec, label: &Label, case_key: &str) -> String {
     match case_key {
         "operating.speed_rpm" => "speed_rpm".into(),
         "operating.torque_nm" => "torque_nm".into(),
-        "simulation.sample_rate_hz" => "signal.sample_rate_hz".into(),
+        "simulation.sample_rate_hz" | "sensor.sample_rate_hz" => "signal.sample_rate_hz".into(),
         "analysis.signal" => "signal.channel".into(),
         k if spec.seed_keys.iter().any(|s| s == k) => {
             format!("seed_keys.{}", spec.seed_keys.iter().position(|s| s == k).unwrap_or(0))
@@ -144,7 +159,30 @@ pub fn record_case(
     label: &Label,
     r: &PlannedRecord,
 ) -> CaseResult<LoadedCase> {
+    if spec.signal.channel == SENSOR_SIGNAL && base.case.sensor.is_none() {
+        return Err(needs_sensor().into());
+    }
     base.with_values(&record_overrides(spec, label, r)).map_err(|e| in_spec_terms(spec, label, r, e))
+}
+
+/// The `signal.channel` that takes the base case's `[sensor]` record.
+pub const SENSOR_SIGNAL: &str = "sensor";
+
+/// What one integration of a physical case gives the records that share it.
+struct Integrated {
+    /// Whether the records get indicators (the base case's `[analysis] enabled`).
+    analyse: bool,
+    prepared: Prepared,
+    run: Run,
+    source: Source,
+}
+
+/// The noise-free signal of an integration.
+enum Source {
+    /// Every channel of the run, at the simulation's rate.
+    Channel(Recording),
+    /// The `[sensor]`'s record (its own noise is replaced by the record's).
+    Sensor(SensorRun),
 }
 
 /// Runs one record. An error names the spec key it comes from.
@@ -154,48 +192,128 @@ pub fn run_record(
     label: &Label,
     r: &PlannedRecord,
 ) -> CaseResult<Record> {
-    let fail = |e| in_spec_terms(spec, label, r, e);
+    let mut out = run_records(base, spec, label, &[r])?;
+    Ok(out.remove(0))
+}
+
+/// Runs records of one label whose cases are the same (equal [`record_overrides`]; they differ
+/// only in their noise) with one integration; each record's integration time is its share. An
+/// error names the spec key it comes from.
+pub fn run_records(
+    base: &LoadedCase,
+    spec: &DatasetSpec,
+    label: &Label,
+    rs: &[&PlannedRecord],
+) -> CaseResult<Vec<Record>> {
+    let Some(first) = rs.first() else { return Ok(Vec::new()) };
     let start = Instant::now();
+    let integrated = integrate(base, spec, label, first)?;
+    let share = start.elapsed() / rs.len() as u32;
+    rs.iter()
+        .map(|r| {
+            let mut record = measure(&integrated, spec, r).map_err(|e| in_spec_terms(spec, label, r, e))?;
+            record.times.integration = share;
+            Ok(record)
+        })
+        .collect()
+}
+
+/// Prepares and runs the case of record `r` and keeps its noise-free signal.
+fn integrate(
+    base: &LoadedCase,
+    spec: &DatasetSpec,
+    label: &Label,
+    r: &PlannedRecord,
+) -> CaseResult<Integrated> {
+    let fail = |e| in_spec_terms(spec, label, r, e);
+    let analyse = base.case.analysis.enabled;
     let case = record_case(base, spec, label, r)?;
     let prepared = prepare(&case).map_err(fail)?;
-    let (mut run, recording) = simulate_recorded(&prepared).map_err(fail)?;
     let channel = &spec.signal.channel;
-    let clean = recording.get(channel).ok_or_else(|| {
+    if channel == SENSOR_SIGNAL {
+        let mut run = simulate(&prepared).map_err(fail)?;
+        let sensor = run.sensor.take().ok_or_else(|| CaseError::from(needs_sensor()))?;
+        return Ok(Integrated { analyse, prepared, run, source: Source::Sensor(sensor) });
+    }
+    let (run, recording) = simulate_recorded(&prepared).map_err(fail)?;
+    if recording.get(channel).is_none() {
         let names: Vec<&str> = recording.channels.iter().map(|c| c.name.as_str()).collect();
-        CaseError::from(crate::schema::invalid(
+        return Err(crate::schema::invalid(
             "signal.channel",
             channel,
             "is not a time-series channel of this run",
-            &format!("use one of: {}", names.join(", ")),
-        ))
-    })?;
-    let integrated = Instant::now();
-    let noise_rms = r.noise_snr_db.map_or(0.0, |snr| noise_rms_at_snr(clean, snr));
-    let signal = with_noise(clean, noise_rms, r.noise_seed);
-    let sensed = Instant::now();
-    let mut section = prepared.case.analysis.clone();
-    section.sensor_noise_rms_m = noise_rms;
-    section.noise_seed = r.noise_seed;
-    let mut summary = settings(&section, &prepared).map_err(fail)?;
-    summary.first_sample = Some(0); // the whole record, so the analysed noise is the stored noise
-    let mut analyzer = RunAnalyzer::new(summary, clean.len()).map_err(fail)?;
-    feed(&mut analyzer, &recording, channel, clean, prepared.run.sample_rate);
-    let analysis = analyzer.finish();
-    run.summary.indicators = analysis.indicators;
-    run.summary.analysis = Some(analysis.summary);
-    let analysed = Instant::now();
+            &format!("use one of: {}, or \"{SENSOR_SIGNAL}\" (the base case's [sensor])", names.join(", ")),
+        )
+        .into());
+    }
+    Ok(Integrated { analyse, prepared, run, source: Source::Channel(recording) })
+}
+
+/// The error of `signal.channel = "sensor"` on a base case without `[sensor]`.
+pub fn needs_sensor() -> InvalidKey {
+    crate::schema::invalid(
+        "signal.channel",
+        format!("\"{SENSOR_SIGNAL}\""),
+        "takes the base case's [sensor] record, and the base case has no [sensor] section",
+        "add a [sensor] section to the base case (README \"Sensor\"), or name a channel such as \"dte_m\"",
+    )
+}
+
+/// One record from an integration: its noise (the record's SNR and noise seed) and the
+/// indicators of the noisy signal (skipped when the base case says `[analysis] enabled = false`).
+fn measure(integrated: &Integrated, spec: &DatasetSpec, r: &PlannedRecord) -> CaseResult<Record> {
+    let Integrated { analyse, prepared, run, source } = integrated;
+    let started = Instant::now();
+    let mut summary = run.summary.clone();
+    let (signal, noise_rms, sample_rate_hz, sensed, analysis) = match source {
+        Source::Channel(recording) => {
+            let clean = recording.get(&spec.signal.channel).unwrap_or(&[]);
+            let noise_rms = r.noise_snr_db.map_or(0.0, |snr| noise_rms_at_snr(clean, snr));
+            let signal = with_noise(clean, noise_rms, r.noise_seed);
+            let sensed = Instant::now();
+            let analysis = if *analyse {
+                let mut section = prepared.case.analysis.clone();
+                section.sensor_noise_rms_m = noise_rms;
+                section.noise_seed = r.noise_seed;
+                let mut settings = settings(&section, prepared)?;
+                settings.first_sample = Some(0); // the whole record, so the analysed noise is the stored noise
+                let mut analyzer = RunAnalyzer::new(settings, clean.len())?;
+                feed(&mut analyzer, recording, &spec.signal.channel, clean, prepared.run.sample_rate);
+                Some(analyzer.finish())
+            } else {
+                None
+            };
+            (signal, noise_rms, prepared.run.sample_rate, sensed, analysis)
+        }
+        Source::Sensor(sensor) => {
+            let own = prepared.sensor.as_ref().map_or(SensorNoise::None, |s| s.options.noise);
+            let noise = r.noise_snr_db.map_or(own, SensorNoise::SnrDb);
+            let fs = sensor.record.sample_rate;
+            let record = SensorRecord::with_noise(fs, sensor.record.clean.clone(), noise, r.noise_seed);
+            let signal: Vec<f32> = record.values.iter().map(|&v| v as f32).collect();
+            let noise_rms = record.noise_rms;
+            let sensed = Instant::now();
+            let measured = SensorRun { record, ..sensor.clone() };
+            let analysis = analyse.then(|| analyse_sensor(prepared, &measured)).transpose()?;
+            (signal, noise_rms, fs, sensed, analysis)
+        }
+    };
+    if let Some(a) = analysis {
+        summary.indicators = a.indicators;
+        summary.analysis = Some(a.summary);
+    }
     Ok(Record {
         planned: r.clone(),
         speed_rpm: prepared.case.operating.speed_rpm,
         torque_nm: prepared.case.operating.torque_nm,
-        sample_rate_hz: prepared.run.sample_rate,
+        sample_rate_hz,
         noise_rms,
-        scalars: run.summary.scalars(),
+        scalars: summary.scalars(),
         signal,
         times: StageTimes {
-            integration: integrated - start,
-            sensor: sensed - integrated,
-            analysis: analysed - sensed,
+            integration: Duration::ZERO,
+            sensor: sensed - started,
+            analysis: sensed.elapsed(),
         },
     })
 }

@@ -110,26 +110,30 @@ pub fn run(options: &DatasetOptions) -> CliResult<DatasetOutcome> {
         .num_threads(jobs)
         .build()
         .map_err(|e| CliError::usage(format!("cannot start {jobs} worker threads: {e}")))?;
+    // One work item per integration: the records of one physical case that differ only in
+    // their noise are integrated once (Dataset::integration_units).
+    let units = ds.integration_units(&todo);
     pool.install(|| {
-        todo.par_iter().try_for_each(|r| {
-            let record = ds.run(r)?;
-            add(&clock.integration, record.times.integration);
-            add(&clock.sensor, record.times.sensor);
-            add(&clock.analysis, record.times.analysis);
-            let c = chunk_of(r.index, per_chunk);
-            let complete = {
-                let mut p = pending.lock().unwrap_or_else(|e| e.into_inner());
-                let records = p.entry(c).or_default();
-                records.push(record);
-                (records.len() == expected[&c]).then(|| p.remove(&c).unwrap_or_default())
-            };
-            if let Some(mut records) = complete {
-                let t = Instant::now();
-                records.sort_by_key(|r| r.planned.index);
-                store.write_chunk(c, &ds.encode(&records))?;
-                add(&clock.writing, t.elapsed());
+        units.par_iter().try_for_each(|unit| {
+            for record in ds.run_unit(unit)? {
+                add(&clock.integration, record.times.integration);
+                add(&clock.sensor, record.times.sensor);
+                add(&clock.analysis, record.times.analysis);
+                let c = chunk_of(record.planned.index, per_chunk);
+                let complete = {
+                    let mut p = pending.lock().unwrap_or_else(|e| e.into_inner());
+                    let records = p.entry(c).or_default();
+                    records.push(record);
+                    (records.len() == expected[&c]).then(|| p.remove(&c).unwrap_or_default())
+                };
+                if let Some(mut records) = complete {
+                    let t = Instant::now();
+                    records.sort_by_key(|r| r.planned.index);
+                    store.write_chunk(c, &ds.encode(&records))?;
+                    add(&clock.writing, t.elapsed());
+                }
+                progress.inc(1);
             }
-            progress.inc(1);
             Ok::<(), CliError>(())
         })
     })?;

@@ -315,21 +315,32 @@ impl Sensor {
 
     /// The record: resampled, with the noise added.
     pub fn finish(self) -> SensorRecord {
-        let clean = self.resampler.finish();
+        let o = self.options;
+        SensorRecord::with_noise(o.sample_rate, self.resampler.finish(), o.noise, o.seed)
+    }
+}
+
+impl SensorRecord {
+    /// A record of the noise-free sensor output `clean` (at `sample_rate` Hz) with white
+    /// Gaussian noise of the RMS σ that `noise` gives (σ = std(clean)·10^(−SNR/20) for an SNR)
+    /// drawn from the stream of `seed`: the last stage of the chain, on its own so that one
+    /// noise-free output can be measured with several noise draws (the data set's
+    /// realisations) exactly as [`Sensor::finish`] would.
+    pub fn with_noise(sample_rate: f64, clean: Vec<f64>, noise: SensorNoise, seed: u64) -> SensorRecord {
         let signal_std = standard_deviation(&clean);
         let mut values = clean.clone();
-        let noise_rms = match self.options.noise {
+        let noise_rms = match noise {
             SensorNoise::None => 0.0,
             SensorNoise::Rms(s) => s,
             SensorNoise::SnrDb(snr) => signal_std * 10f64.powf(-snr / 20.0),
         };
         if noise_rms > 0.0 {
-            let mut g = GaussianNoise::new(self.options.seed);
+            let mut g = GaussianNoise::new(seed);
             for v in &mut values {
                 *v += noise_rms * g.standard_normal();
             }
         }
-        SensorRecord { sample_rate: self.options.sample_rate, values, clean, noise_rms, signal_std }
+        SensorRecord { sample_rate, values, clean, noise_rms, signal_std }
     }
 }
 

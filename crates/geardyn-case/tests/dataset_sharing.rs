@@ -1,0 +1,159 @@
+//! Records that share one integration (SPEC §9, issue 15): the realisations and noise levels of
+//! one physical case are integrated once and measured with their own noise, and each record is
+//! bit for bit the record it would be if run alone. And the `[sensor]` signal of a data set: a
+//! record of `signal.channel = "sensor"` is the sensor record that `simulate` writes for the
+//! record's case with the record's noise seed and SNR.
+
+use std::path::{Path, PathBuf};
+
+use geardyn_case::dataset::{Dataset, Record};
+use geardyn_case::{prepare, simulate, CaseError, LoadedCase};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn dataset(text: &str) -> Dataset {
+    Dataset::from_toml(text, &root().join("examples/spec.toml")).unwrap()
+}
+
+fn indicator(r: &Record, name: &str) -> Option<f64> {
+    r.scalars.iter().find(|(n, _)| *n == name).unwrap_or_else(|| panic!("no scalar {name}")).1
+}
+
+const SHARED: &str = r#"
+base = "paper.toml"
+seed = 5
+realisations = 3
+set = ["stiffness.model=potential_energy", "simulation.duration_s=0.05", "simulation.settle_revolutions=0.5", "simulation.rtol=1e-6", "simulation.atol=1e-10"]
+[signal]
+channel = "dte_m"
+sample_rate_hz = 20000.0
+[[label]]
+kind = "healthy"
+[[label]]
+kind = "pitting"
+severity = [0.3]
+[[label]]
+kind = "root_crack"
+severity = [2.0]
+[noise_snr_db]
+values = [10.0, 25.0]
+"#;
+
+#[test]
+fn records_that_share_an_integration_equal_records_run_alone() {
+    let ds = dataset(SHARED);
+    assert_eq!(ds.records.len(), 3 * 2 * 3, "3 labels × 2 noise levels × 3 realisations");
+    let all: Vec<_> = ds.records.iter().collect();
+    let units = ds.integration_units(&all);
+    let sizes: Vec<usize> = units.iter().map(Vec::len).collect();
+    // Healthy and the crack: one physical case each, its 6 records differ only in their noise.
+    // Pitting draws its pits from each record's fault seed: every record is a case of its own.
+    assert_eq!(sizes, [6, 1, 1, 1, 1, 1, 1, 6], "units of one integration");
+    for unit in [&units[0], &units[1], &units[7]] {
+        assert!(unit.iter().all(|r| r.group == unit[0].group && r.label == unit[0].label));
+        let shared = ds.run_unit(unit).unwrap();
+        for (record, planned) in shared.iter().zip(unit.iter()) {
+            let alone = ds.run(planned).unwrap();
+            assert_eq!(record.planned, alone.planned);
+            assert_eq!(record.signal, alone.signal, "record {}: the signal", planned.index);
+            assert_eq!(record.noise_rms.to_bits(), alone.noise_rms.to_bits());
+            let bits =
+                |r: &Record| r.scalars.iter().map(|(n, v)| (*n, v.map(f64::to_bits))).collect::<Vec<_>>();
+            assert_eq!(bits(record), bits(&alone), "record {}: the indicator columns", planned.index);
+        }
+        // The realisations of one case differ (their noise), the cases' integrations do not.
+        if unit.len() > 1 {
+            assert_ne!(shared[0].signal, shared[1].signal, "each realisation draws its own noise");
+        }
+    }
+    // One encoded data set whichever way it is cut into work.
+    let mut by_units = Vec::new();
+    for unit in &units {
+        by_units.extend(ds.run_unit(unit).unwrap());
+    }
+    let singles: Vec<Record> = ds.records.iter().map(|r| ds.run(r).unwrap()).collect();
+    assert_eq!(ds.encode(&by_units), ds.encode(&singles), "the same Parquet bytes");
+}
+
+const SENSOR: &str = r#"
+base = "lateral-torsional.toml"
+seed = 3
+realisations = 2
+set = ["stiffness.model=potential_energy", "simulation.duration_s=0.05", "simulation.settle_revolutions=0.5",
+       "simulation.rtol=1e-6", "simulation.atol=1e-10", "simulation.sample_rate_hz=100000",
+       "sensor.signal=acc1_v_m_s2", "sensor.transfer.natural_frequency_hz=4000", "sensor.transfer.damping_ratio=0.05"]
+[signal]
+channel = "sensor"
+sample_rate_hz = 20000.0
+[[label]]
+kind = "healthy"
+[[label]]
+kind = "root_crack"
+severity = [2.0]
+[noise_snr_db]
+values = [12.0]
+"#;
+
+#[test]
+fn a_sensor_record_is_the_sensor_record_of_simulate() {
+    let ds = dataset(SENSOR);
+    assert_eq!(ds.signal_unit(), "m/s^2", "the unit of the sensor's signal");
+    let r = &ds.records[3]; // root crack, second realisation
+    let record = ds.run(r).unwrap();
+    assert_eq!(record.sample_rate_hz, 20000.0, "the sensor's rate, not the simulation's");
+    // The case by hand: the base case with the spec's sets, the crack, and the record's sensor
+    // settings (rate, SNR, the record's noise seed as the sensor's seed).
+    let base = std::fs::read_to_string(root().join("examples/lateral-torsional.toml")).unwrap();
+    let text = format!("{base}\n[[fault]]\nkind = \"root_crack\"\ndepth_mm = 2.0\n");
+    let mut sets = ds.spec.set.clone();
+    sets.extend([
+        "sensor.sample_rate_hz=20000.0".to_string(),
+        "sensor.noise_snr_db=12.0".to_string(),
+        format!("sensor.seed={}", r.noise_seed),
+    ]);
+    let case = LoadedCase::from_toml(&text, root().join("examples/by-hand.toml"), &sets).unwrap();
+    let run = simulate(&prepare(&case).unwrap()).unwrap();
+    let sensor = run.sensor.unwrap();
+    let expected: Vec<f32> = sensor.record.values.iter().map(|&v| v as f32).collect();
+    assert_eq!(expected.len(), 1001, "0.05 s at 20 kHz, both ends");
+    assert_eq!(record.signal, expected, "the record is simulate's sensor record, noise and all");
+    assert_eq!(record.noise_rms, sensor.record.noise_rms);
+    let snr = 20.0 * (sensor.record.signal_std / record.noise_rms).log10();
+    assert!((snr - 12.0).abs() < 1e-12, "the noise RMS is that of 12 dB: {snr}");
+    assert!(indicator(&record, "indicators.kurtosis").is_some(), "indicators of the sensor's record");
+    // The other realisation of the case: the same sensor record under other noise.
+    let other = ds.run(&ds.records[2]).unwrap();
+    assert_ne!(other.signal, record.signal);
+    assert_eq!(other.signal.len(), record.signal.len());
+}
+
+#[test]
+fn the_sensor_signal_needs_a_sensor_section() {
+    let text = SENSOR.replace("base = \"lateral-torsional.toml\"", "base = \"paper.toml\"").replace(
+        "\"sensor.signal=acc1_v_m_s2\", \"sensor.transfer.natural_frequency_hz=4000\", \"sensor.transfer.damping_ratio=0.05\"",
+        "\"simulation.revolutions=1\"",
+    );
+    let text = text.replace("\"simulation.duration_s=0.05\", ", "");
+    let ds = dataset(&text);
+    match ds.preflight() {
+        Err(CaseError::Invalid(k)) => {
+            assert_eq!(k.key, "signal.channel");
+            assert!(k.rule.contains("no [sensor] section"), "{}", k.rule);
+        }
+        other => panic!("expected a signal.channel error, got {other:?}"),
+    }
+}
+
+#[test]
+fn analysis_disabled_in_the_base_case_skips_the_indicators() {
+    let text =
+        SHARED.replace("\"simulation.atol=1e-10\"", "\"simulation.atol=1e-10\", \"analysis.enabled=false\"");
+    let ds = dataset(&text);
+    let record = ds.run(&ds.records[0]).unwrap();
+    assert_eq!(indicator(&record, "indicators.kurtosis"), None, "no indicators");
+    let analysed = dataset(SHARED).run(&dataset(SHARED).records[0]).unwrap();
+    assert!(indicator(&analysed, "indicators.kurtosis").is_some());
+    assert_eq!(record.signal, analysed.signal, "the signal does not depend on the analysis");
+}
