@@ -1,6 +1,9 @@
 //! Case → model: the geometry, the mesh stiffness, the dynamic model and the run options of a
 //! case, built once ([`prepare`]) and then run ([`crate::run`]) as often as wanted.
 
+use std::collections::VecDeque;
+use std::sync::Mutex;
+
 use geardyn::dynamics::{CoupledModel, CoupledSample, DynamicsOptions, RunOptions, TorsionalModel};
 use geardyn::geometry::mesh_frequency;
 use geardyn::{Geometry, MeshStiffness, StiffnessOptions, WheelId};
@@ -46,6 +49,54 @@ pub fn prepare(loaded: &LoadedCase) -> CaseResult<Prepared> {
 
 /// [`prepare`] for a geometry already built from the case.
 pub fn prepare_with(loaded: &LoadedCase, geometry: Geometry) -> CaseResult<Prepared> {
+    prepare_from(loaded, geometry, None)
+}
+
+/// [`prepare`], taking the mesh stiffness from `cache` when a case of the same geometry and
+/// stiffness options was prepared before (the same [`Prepared`], bit for bit).
+pub fn prepare_cached(loaded: &LoadedCase, cache: &StiffnessCache) -> CaseResult<Prepared> {
+    let geometry = build_geometry(loaded)?;
+    prepare_from(loaded, geometry, Some(cache))
+}
+
+/// Mesh stiffnesses already built, keyed by everything that decides them (the geometry and the
+/// [`StiffnessOptions`]: model, faults, scaling). A data set's records of one label at other
+/// speeds, loads and seeds of the noise share their stiffness; the curves of a cracked tooth
+/// cost about a quarter of a 1 s record (bench/dataset.md). Holds the last
+/// [`StiffnessCache::CAPACITY`] distinct meshes; shared between threads.
+#[derive(Debug, Default)]
+pub struct StiffnessCache {
+    entries: Mutex<VecDeque<(Geometry, StiffnessOptions, MeshStiffness)>>,
+}
+
+impl StiffnessCache {
+    /// Most meshes kept (each a few tens of kB).
+    pub const CAPACITY: usize = 32;
+
+    /// The mesh stiffness of `geometry` and `options`: a copy of the one built before, or a new
+    /// one (kept).
+    pub fn mesh(&self, geometry: &Geometry, options: &StiffnessOptions) -> geardyn::Result<MeshStiffness> {
+        let lock = || self.entries.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, _, mesh)) = lock().iter().find(|(g, o, _)| g == geometry && o == options) {
+            return Ok(mesh.clone());
+        }
+        let mesh = MeshStiffness::build(geometry, options)?;
+        let mut entries = lock();
+        if !entries.iter().any(|(g, o, _)| g == geometry && o == options) {
+            if entries.len() == Self::CAPACITY {
+                entries.pop_front();
+            }
+            entries.push_back((geometry.clone(), options.clone(), mesh.clone()));
+        }
+        Ok(mesh)
+    }
+}
+
+fn prepare_from(
+    loaded: &LoadedCase,
+    geometry: Geometry,
+    cache: Option<&StiffnessCache>,
+) -> CaseResult<Prepared> {
     let case = &loaded.case;
     let stiffness = case.stiffness_options(loaded, &geometry)?;
     let faulty_pinion_teeth = stiffness
@@ -56,8 +107,11 @@ pub fn prepare_with(loaded: &LoadedCase, geometry: Geometry) -> CaseResult<Prepa
             _ => None,
         })
         .collect();
-    let mut mesh =
-        MeshStiffness::build(&geometry, &stiffness).map_err(CaseError::model("the mesh stiffness"))?;
+    let mesh = match cache {
+        Some(cache) => cache.mesh(&geometry, &stiffness),
+        None => MeshStiffness::build(&geometry, &stiffness),
+    };
+    let mut mesh = mesh.map_err(CaseError::model("the mesh stiffness"))?;
     mesh.add_warnings(crate::width_faults::spall_depth_warnings(case, &geometry, &mesh, &stiffness.faults));
     let options: DynamicsOptions = dynamics_options(case, &geometry)?;
     let model =

@@ -2,7 +2,8 @@
 //! one physical case are integrated once and measured with their own noise, and each record is
 //! bit for bit the record it would be if run alone. And the `[sensor]` signal of a data set: a
 //! record of `signal.channel = "sensor"` is the sensor record that `simulate` writes for the
-//! record's case with the record's noise seed and SNR.
+//! record's case with the record's noise seed and SNR. And the mesh stiffness the records share
+//! (`StiffnessCache`) equals the one built afresh.
 
 use std::path::{Path, PathBuf};
 
@@ -156,4 +157,28 @@ fn analysis_disabled_in_the_base_case_skips_the_indicators() {
     let analysed = dataset(SHARED).run(&dataset(SHARED).records[0]).unwrap();
     assert!(indicator(&analysed, "indicators.kurtosis").is_some());
     assert_eq!(record.signal, analysed.signal, "the signal does not depend on the analysis");
+}
+
+#[test]
+fn a_cached_mesh_stiffness_is_the_one_built_afresh() {
+    use geardyn_case::{prepare_cached, StiffnessCache};
+    let path = root().join("examples/paper-crack-20.toml");
+    let cache = StiffnessCache::default();
+    let sets = |extra: &[&str]| {
+        let mut s = vec!["stiffness.model=potential_energy".to_string()];
+        s.extend(extra.iter().map(|x| x.to_string()));
+        LoadedCase::from_file(&path, &s).unwrap()
+    };
+    let slow = sets(&["operating.speed_rpm=900"]);
+    let fast = sets(&["operating.speed_rpm=1500"]);
+    let deeper = sets(&["fault.0.fraction=0.35"]);
+    // The first build fills the cache; another speed takes the cached mesh; another fraction
+    // is another mesh. Each equals its own fresh build, value for value.
+    for case in [&slow, &fast, &deeper, &slow] {
+        let cached = prepare_cached(case, &cache).unwrap();
+        let fresh = prepare(case).unwrap();
+        assert_eq!(cached.model.mesh, fresh.model.mesh);
+    }
+    let (a, b) = (prepare_cached(&slow, &cache).unwrap(), prepare_cached(&deeper, &cache).unwrap());
+    assert_ne!(a.model.mesh, b.model.mesh, "a larger reduction is another mesh");
 }

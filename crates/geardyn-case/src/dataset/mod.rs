@@ -11,11 +11,12 @@ pub mod spec;
 pub mod table;
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use crate::error::{CaseError, CaseResult};
 use crate::limits::{read_text_bounded, MAX_CASE_FILE_BYTES};
 use crate::load::LoadedCase;
-use crate::pipeline::prepare;
+use crate::pipeline::{prepare, StiffnessCache};
 
 pub use plan::{Label, PlannedRecord};
 pub use record::{Record, StageTimes};
@@ -34,6 +35,8 @@ pub struct Dataset {
     pub labels: Vec<Label>,
     /// Every record, in order.
     pub records: Vec<PlannedRecord>,
+    /// The mesh stiffnesses the records have built (shared by clones of the data set).
+    pub stiffness: Arc<StiffnessCache>,
 }
 
 impl Dataset {
@@ -58,7 +61,7 @@ impl Dataset {
         })?;
         let labels = plan::labels(&spec);
         let records = plan::plan(&spec);
-        Ok(Dataset { spec, spec_text: text.to_string(), base, labels, records })
+        Ok(Dataset { spec, spec_text: text.to_string(), base, labels, records, stiffness: Arc::default() })
     }
 
     /// Builds (without running) the first record of every label and checks the signal
@@ -117,7 +120,7 @@ impl Dataset {
 
     /// Runs one record.
     pub fn run(&self, r: &PlannedRecord) -> CaseResult<Record> {
-        record::run_record(&self.base, &self.spec, &self.labels[r.label as usize], r)
+        self.run_unit(&[r]).map(|mut records| records.remove(0))
     }
 
     /// `records` (in the order given) cut into units that share one integration: runs of
@@ -144,7 +147,7 @@ impl Dataset {
     /// the same records as [`Dataset::run`] of each.
     pub fn run_unit(&self, unit: &[&PlannedRecord]) -> CaseResult<Vec<Record>> {
         let Some(first) = unit.first() else { return Ok(Vec::new()) };
-        record::run_records(&self.base, &self.spec, &self.labels[first.label as usize], unit)
+        record::run_records(&self.base, &self.spec, &self.labels[first.label as usize], unit, &self.stiffness)
     }
 
     /// The unit of the recorded channel.

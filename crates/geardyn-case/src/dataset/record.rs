@@ -27,7 +27,7 @@ use super::spec::{DatasetSpec, HEALTHY};
 use crate::analysis::{analyse_sensor, settings, DifferencedSignal, RunAnalyzer};
 use crate::error::{CaseError, CaseResult, InvalidKey};
 use crate::load::LoadedCase;
-use crate::pipeline::{prepare, Prepared};
+use crate::pipeline::{prepare_cached, Prepared, StiffnessCache};
 use crate::run::{simulate, simulate_recorded, Recording, Run};
 use crate::sensor::SensorRun;
 
@@ -192,22 +192,24 @@ pub fn run_record(
     label: &Label,
     r: &PlannedRecord,
 ) -> CaseResult<Record> {
-    let mut out = run_records(base, spec, label, &[r])?;
+    let mut out = run_records(base, spec, label, &[r], &StiffnessCache::default())?;
     Ok(out.remove(0))
 }
 
 /// Runs records of one label whose cases are the same (equal [`record_overrides`]; they differ
-/// only in their noise) with one integration; each record's integration time is its share. An
-/// error names the spec key it comes from.
+/// only in their noise) with one integration, the mesh stiffness taken from `stiffness` when
+/// another record had the same; each record's integration time is its share. An error names
+/// the spec key it comes from.
 pub fn run_records(
     base: &LoadedCase,
     spec: &DatasetSpec,
     label: &Label,
     rs: &[&PlannedRecord],
+    stiffness: &StiffnessCache,
 ) -> CaseResult<Vec<Record>> {
     let Some(first) = rs.first() else { return Ok(Vec::new()) };
     let start = Instant::now();
-    let integrated = integrate(base, spec, label, first)?;
+    let integrated = integrate(base, spec, label, first, stiffness)?;
     let share = start.elapsed() / rs.len() as u32;
     rs.iter()
         .map(|r| {
@@ -224,11 +226,12 @@ fn integrate(
     spec: &DatasetSpec,
     label: &Label,
     r: &PlannedRecord,
+    stiffness: &StiffnessCache,
 ) -> CaseResult<Integrated> {
     let fail = |e| in_spec_terms(spec, label, r, e);
     let analyse = base.case.analysis.enabled;
     let case = record_case(base, spec, label, r)?;
-    let prepared = prepare(&case).map_err(fail)?;
+    let prepared = prepare_cached(&case, stiffness).map_err(fail)?;
     let channel = &spec.signal.channel;
     if channel == SENSOR_SIGNAL {
         let mut run = simulate(&prepared).map_err(fail)?;
