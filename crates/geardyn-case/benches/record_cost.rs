@@ -2,7 +2,8 @@
 //! lateral-torsional example (1200 rpm, 100 kHz, DOPRI5), integration alone (`[analysis]
 //! enabled = false`), with the analysis of the DTE, and with a 20 kHz sensor on the housing
 //! accelerometer (resonance, anti-alias, noise) analysed instead. The differences are the
-//! analysis' and the sensor's costs. `cargo bench -p geardyn-case --bench record_cost`;
+//! analysis' and the sensor's costs; and the seed pair written at 1 MHz with and without its
+//! analysis. `cargo bench -p geardyn-case --bench record_cost`;
 //! figures in bench/record_cost.md.
 
 use std::path::Path;
@@ -43,5 +44,28 @@ fn record_cost(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, record_cost);
+/// The analysis at a 1 MHz output rate (the rate of the note: order tracking then had
+/// ~28 % of the run): `examples/paper.toml` (torsional, 4 written + 2 settling revolutions at
+/// 1200 rpm) written at 1 MHz, with and without its analysis of the DTE.
+fn analysis_at_1_mhz(c: &mut Criterion) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/paper.toml");
+    let case = |extra: &[&str]| {
+        let mut set = vec!["simulation.sample_rate_hz=1000000".to_string()];
+        set.extend(extra.iter().map(|s| s.to_string()));
+        LoadedCase::from_file(&path, &set).expect("the shipped example loads")
+    };
+    let cases = [
+        ("integration only (analysis.enabled = false)", case(&["analysis.enabled=false"])),
+        ("integration + analysis of dte", case(&[])),
+    ];
+    let mut group = c.benchmark_group("paper.toml written at 1 MHz");
+    group.sample_size(10);
+    for (name, case) in &cases {
+        let p = prepare(case).unwrap();
+        group.bench_function(*name, |b| b.iter(|| simulate(&p).unwrap()));
+    }
+    group.finish();
+}
+
+criterion_group!(benches, record_cost, analysis_at_1_mhz);
 criterion_main!(benches);

@@ -67,3 +67,18 @@ def test_a_bad_spec_names_its_key():
     with pytest.raises(gd.CaseError) as e:
         gd.dataset(SPEC.replace('channel = "dte_m"', 'channel = "nope"'), root=ROOT)
     assert e.value.key == "signal.channel"
+
+
+def test_the_accelerometer_example_is_the_cli_bytes(cli, tmp_path):
+    # The shipped sensor spec (signal.channel = "sensor": the base case's [sensor] record at
+    # 20 kHz behind a 4 kHz housing resonance): the same records from Python as from the CLI.
+    spec = ROOT / "examples" / "dataset-accelerometer.toml"
+    cli("dataset", spec, "--out", tmp_path / "out")
+    plan = _geardyn.DatasetPlan.load(path=str(spec))
+    assert (plan.records, plan.chunks) == (48, 3)
+    for c in range(plan.chunks):
+        written = (tmp_path / "out" / "data" / f"part-{c:06d}.parquet").read_bytes()
+        assert plan.run_chunk(c) == written, f"chunk {c}"
+    frame = gd.dataset(spec, jobs=2, pandas=True)
+    assert (frame["sample_rate_hz"] == 20000.0).all()
+    assert plan.manifest()["signal"] == {"channel": "sensor", "unit": "m/s^2", "sample_rate_hz": 20000.0}

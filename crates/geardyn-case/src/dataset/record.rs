@@ -185,17 +185,6 @@ enum Source {
     Sensor(SensorRun),
 }
 
-/// Runs one record. An error names the spec key it comes from.
-pub fn run_record(
-    base: &LoadedCase,
-    spec: &DatasetSpec,
-    label: &Label,
-    r: &PlannedRecord,
-) -> CaseResult<Record> {
-    let mut out = run_records(base, spec, label, &[r], &StiffnessCache::default())?;
-    Ok(out.remove(0))
-}
-
 /// Runs records of one label whose cases are the same (equal [`record_overrides`]; they differ
 /// only in their noise) with one integration, the mesh stiffness taken from `stiffness` when
 /// another record had the same; each record's integration time is its share. An error names
