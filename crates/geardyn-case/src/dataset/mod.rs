@@ -84,14 +84,7 @@ impl Dataset {
                 continue;
             }
             if !channels.iter().any(|c| c.name == self.spec.signal.channel) {
-                let names: Vec<&str> = channels.iter().map(|c| c.name.as_str()).collect();
-                return Err(crate::schema::invalid(
-                    "signal.channel",
-                    format!("\"{}\"", self.spec.signal.channel),
-                    "is not a time-series channel of the base case's model",
-                    &format!("use one of: {}", names.join(", ")),
-                )
-                .into());
+                return Err(record::unknown_channel(&self.spec.signal.channel, &channels).into());
             }
             samples = samples.max(p.sample_count()?);
         }

@@ -25,6 +25,7 @@ use serde_json::{json, Value};
 use super::plan::{label_takes_seed, Label, PlannedRecord};
 use super::spec::{DatasetSpec, HEALTHY};
 use crate::analysis::{analyse_sensor, settings, DifferencedSignal, RunAnalyzer};
+use crate::channels::Channel;
 use crate::error::{CaseError, CaseResult, InvalidKey};
 use crate::load::LoadedCase;
 use crate::pipeline::{prepare_cached, Prepared, StiffnessCache};
@@ -229,16 +230,23 @@ fn integrate(
     }
     let (run, recording) = simulate_recorded(&prepared).map_err(fail)?;
     if recording.get(channel).is_none() {
-        let names: Vec<&str> = recording.channels.iter().map(|c| c.name.as_str()).collect();
-        return Err(crate::schema::invalid(
-            "signal.channel",
-            channel,
-            "is not a time-series channel of this run",
-            &format!("use one of: {}, or \"{SENSOR_SIGNAL}\" (the base case's [sensor])", names.join(", ")),
-        )
-        .into());
+        return Err(unknown_channel(channel, &recording.channels).into());
     }
     Ok(Integrated { analyse, prepared, run, source: Source::Channel(recording) })
+}
+
+/// The error of a `signal.channel` that is neither one of the model's `channels` nor `"sensor"`.
+pub fn unknown_channel(channel: &str, channels: &[Channel]) -> InvalidKey {
+    let names: Vec<&str> = channels.iter().map(|c| c.name.as_str()).filter(|&n| n != "t_s").collect();
+    crate::schema::invalid(
+        "signal.channel",
+        format!("\"{channel}\""),
+        "is not a time-series channel of the base case's model",
+        &format!(
+            "use one of: {}, or \"{SENSOR_SIGNAL}\" (the base case's [sensor] record)",
+            names.join(", ")
+        ),
+    )
 }
 
 /// The error of `signal.channel = "sensor"` on a base case without `[sensor]`.
