@@ -73,6 +73,16 @@ impl StiffnessCache {
     /// Most meshes kept (each a few tens of kB).
     pub const CAPACITY: usize = 32;
 
+    /// The number of distinct meshes held.
+    pub fn len(&self) -> usize {
+        self.entries.lock().unwrap_or_else(|e| e.into_inner()).len()
+    }
+
+    /// Whether it holds no mesh.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
     /// The mesh stiffness of `geometry` and `options`: a copy of the one built before, or a new
     /// one (kept).
     pub fn mesh(&self, geometry: &Geometry, options: &StiffnessOptions) -> geardyn::Result<MeshStiffness> {

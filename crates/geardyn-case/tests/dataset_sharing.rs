@@ -47,16 +47,23 @@ fn records_that_share_an_integration_equal_records_run_alone() {
     let ds = dataset(SHARED);
     assert_eq!(ds.records.len(), 3 * 2 * 3, "3 labels × 2 noise levels × 3 realisations");
     let all: Vec<_> = ds.records.iter().collect();
-    let units = ds.integration_units(&all);
+    let units = ds.integration_units(&all, 1);
     let sizes: Vec<usize> = units.iter().map(Vec::len).collect();
     // Healthy and the crack: one physical case each, its 6 records differ only in their noise.
     // Pitting draws its pits from each record's fault seed: every record is a case of its own.
     assert_eq!(sizes, [6, 1, 1, 1, 1, 1, 1, 6], "units of one integration");
+    // For 4 workers the largest units are halved until there are 16, in record order.
+    let split = ds.integration_units(&all, 4);
+    assert_eq!(split.len(), 16);
+    let order: Vec<u64> = split.iter().flatten().map(|r| r.index).collect();
+    assert_eq!(order, (0..18).collect::<Vec<u64>>());
+    assert!(split.iter().all(|u| u.iter().all(|r| r.group == u[0].group)));
     for unit in [&units[0], &units[1], &units[7]] {
         assert!(unit.iter().all(|r| r.group == unit[0].group && r.label == unit[0].label));
-        let shared = ds.run_unit(unit).unwrap();
+        let shared = ds.run_records(unit).unwrap();
         for (record, planned) in shared.iter().zip(unit.iter()) {
-            let alone = ds.run(planned).unwrap();
+            // Alone: a data set of its own (its own stiffness cache), this record only.
+            let alone = dataset(SHARED).run(planned).unwrap();
             assert_eq!(record.planned, alone.planned);
             assert_eq!(record.signal, alone.signal, "record {}: the signal", planned.index);
             assert_eq!(record.noise_rms.to_bits(), alone.noise_rms.to_bits());
@@ -71,8 +78,8 @@ fn records_that_share_an_integration_equal_records_run_alone() {
     }
     // One encoded data set whichever way it is cut into work.
     let mut by_units = Vec::new();
-    for unit in &units {
-        by_units.extend(ds.run_unit(unit).unwrap());
+    for unit in &split {
+        by_units.extend(ds.run_records(unit).unwrap());
     }
     let singles: Vec<Record> = ds.records.iter().map(|r| ds.run(r).unwrap()).collect();
     assert_eq!(ds.encode(&by_units), ds.encode(&singles), "the same Parquet bytes");
@@ -123,11 +130,37 @@ fn a_sensor_record_is_the_sensor_record_of_simulate() {
     assert_eq!(record.noise_rms, sensor.record.noise_rms);
     let snr = 20.0 * (sensor.record.signal_std / record.noise_rms).log10();
     assert!((snr - 12.0).abs() < 1e-12, "the noise RMS is that of 12 dB: {snr}");
-    assert!(indicator(&record, "indicators.kurtosis").is_some(), "indicators of the sensor's record");
-    // The other realisation of the case: the same sensor record under other noise.
-    let other = ds.run(&ds.records[2]).unwrap();
-    assert_ne!(other.signal, record.signal);
-    assert_eq!(other.signal.len(), record.signal.len());
+    assert_eq!(record.noise_snr_db, Some(12.0));
+    // The indicators are those `simulate` computes on that sensor record.
+    sets.push("analysis.signal=sensor".into());
+    let case = LoadedCase::from_toml(&text, root().join("examples/by-hand.toml"), &sets).unwrap();
+    let analysed = simulate(&prepare(&case).unwrap()).unwrap().summary.scalars();
+    for name in ["indicators.kurtosis", "indicators.fm4", "indicators.rms"] {
+        let expected = analysed.iter().find(|(n, _)| *n == name).unwrap().1;
+        assert!(expected.is_some(), "{name}");
+        assert_eq!(indicator(&record, name), expected, "{name}");
+    }
+    // Both realisations of the case with one integration: the same sensor record, other noise.
+    let both = ds.run_records(&[&ds.records[2], &ds.records[3]]).unwrap();
+    assert_eq!(both[1].signal, record.signal, "shared or alone, the same record");
+    assert_ne!(both[0].signal, record.signal);
+    assert_eq!(both[0].signal.len(), record.signal.len());
+}
+
+#[test]
+fn a_sensor_record_without_a_noise_axis_has_the_sensors_own_noise() {
+    let text = SENSOR.replace("[noise_snr_db]\nvalues = [12.0]\n", "").replace(
+        "\"sensor.transfer.damping_ratio=0.05\"]",
+        "\"sensor.transfer.damping_ratio=0.05\", \"sensor.noise_snr_db=30.0\", \"sensor.seed=99\"]",
+    );
+    let ds = dataset(&text);
+    assert_eq!(ds.records.len(), 4);
+    let (a, b) = (ds.run(&ds.records[0]).unwrap(), ds.run(&ds.records[1]).unwrap());
+    for r in [&a, &b] {
+        let snr = r.noise_snr_db.expect("the sensor's own SNR");
+        assert!((snr - 30.0).abs() < 1e-9, "{snr}");
+    }
+    assert_ne!(a.signal, b.signal, "each record's own noise seed, not the sensor's seed 99");
 }
 
 #[test]
@@ -179,6 +212,19 @@ fn a_cached_mesh_stiffness_is_the_one_built_afresh() {
         let fresh = prepare(case).unwrap();
         assert_eq!(cached.model.mesh, fresh.model.mesh);
     }
+    assert_eq!(cache.len(), 2, "one mesh for both speeds, one for the larger reduction");
     let (a, b) = (prepare_cached(&slow, &cache).unwrap(), prepare_cached(&deeper, &cache).unwrap());
     assert_ne!(a.model.mesh, b.model.mesh, "a larger reduction is another mesh");
+}
+
+#[test]
+fn sensor_seed_keys_are_refused_with_the_sensor_signal() {
+    let text = SENSOR.replace("realisations = 2\n", "realisations = 2\nseed_keys = [\"sensor.seed\"]\n");
+    match Dataset::from_toml(&text, &root().join("examples/spec.toml")) {
+        Err(CaseError::Invalid(k)) => {
+            assert_eq!(k.key, "seed_keys.0");
+            assert!(k.rule.contains("noise_seed"), "{}", k.rule);
+        }
+        other => panic!("expected a seed_keys.0 error, got {other:?}"),
+    }
 }

@@ -70,10 +70,7 @@ impl PyDataset {
         let bytes = py
             .detach(move || -> CaseResult<Vec<u8>> {
                 let mine: Vec<_> = ds.records.iter().filter(|r| chunk_of(r.index, per_chunk) == c).collect();
-                let mut records = Vec::with_capacity(mine.len());
-                for unit in ds.integration_units(&mine) {
-                    records.extend(ds.run_unit(&unit)?);
-                }
+                let records = ds.run_records(&mine)?;
                 Ok(ds.encode(&records))
             })
             .or_raise(py)?;

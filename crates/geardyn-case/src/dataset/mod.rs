@@ -75,9 +75,7 @@ impl Dataset {
             let p = prepare(&case).map_err(|e| record::in_spec_terms(&self.spec, label, r, e))?;
             let channels = p.channels();
             if self.spec.signal.channel == record::SENSOR_SIGNAL {
-                if p.sensor.is_none() {
-                    return Err(record::needs_sensor().into());
-                }
+                // record_case refused a base case without [sensor].
                 let sensor_rate = self.spec.signal.sample_rate_hz;
                 let written = p.sample_count()? as f64 * sensor_rate / p.run.sample_rate;
                 samples = samples.max(written.ceil() as u64);
@@ -113,14 +111,36 @@ impl Dataset {
 
     /// Runs one record.
     pub fn run(&self, r: &PlannedRecord) -> CaseResult<Record> {
-        self.run_unit(&[r]).map(|mut records| records.remove(0))
+        self.run_records(&[r]).map(|mut records| records.remove(0))
     }
 
-    /// `records` (in the order given) cut into units that share one integration: runs of
-    /// consecutive records with the same case, i.e. the same label and equal
-    /// [`record::record_overrides`] (the realisations and noise levels of one physical case,
-    /// unless a per-record seed enters the case: pitting, `seed_keys`).
-    pub fn integration_units<'a>(&self, records: &[&'a PlannedRecord]) -> Vec<Vec<&'a PlannedRecord>> {
+    /// `records` (in the order given) cut into units of work for `workers` threads: runs of
+    /// consecutive records that share one integration (the same label and equal
+    /// [`record::record_overrides`]: the realisations and noise levels of one physical case,
+    /// unless a per-record seed enters the case: pitting, `seed_keys`), the largest halved
+    /// while there are fewer than four units per worker (so a few large physical cases still
+    /// keep every thread busy, at the cost of one more integration per half).
+    pub fn integration_units<'a>(
+        &self,
+        records: &[&'a PlannedRecord],
+        workers: usize,
+    ) -> Vec<Vec<&'a PlannedRecord>> {
+        let mut units = self.shared_integrations(records);
+        while units.len() < 4 * workers {
+            let Some((i, _)) =
+                units.iter().enumerate().filter(|(_, u)| u.len() > 1).max_by_key(|(_, u)| u.len())
+            else {
+                break;
+            };
+            let half = units[i].len() / 2;
+            let tail = units[i].split_off(half);
+            units.insert(i + 1, tail);
+        }
+        units
+    }
+
+    /// `records` cut into the runs of consecutive records that share one integration.
+    fn shared_integrations<'a>(&self, records: &[&'a PlannedRecord]) -> Vec<Vec<&'a PlannedRecord>> {
         let mut units: Vec<(Vec<serde_json::Value>, Vec<&'a PlannedRecord>)> = Vec::new();
         for &r in records {
             let label = &self.labels[r.label as usize];
@@ -136,11 +156,15 @@ impl Dataset {
         units.into_iter().map(|(_, unit)| unit).collect()
     }
 
-    /// Runs records that share one integration (a unit of [`Dataset::integration_units`]);
-    /// the same records as [`Dataset::run`] of each.
-    pub fn run_unit(&self, unit: &[&PlannedRecord]) -> CaseResult<Vec<Record>> {
-        let Some(first) = unit.first() else { return Ok(Vec::new()) };
-        record::run_records(&self.base, &self.spec, &self.labels[first.label as usize], unit, &self.stiffness)
+    /// Runs `records` (in the order given), one integration for each run of consecutive
+    /// records that share it; each record is the same as [`Dataset::run`] of it.
+    pub fn run_records(&self, records: &[&PlannedRecord]) -> CaseResult<Vec<Record>> {
+        let mut out = Vec::with_capacity(records.len());
+        for unit in self.shared_integrations(records) {
+            let label = &self.labels[unit[0].label as usize];
+            out.extend(record::run_records(&self.base, &self.spec, label, &unit, &self.stiffness)?);
+        }
+        Ok(out)
     }
 
     /// The unit of the recorded channel.

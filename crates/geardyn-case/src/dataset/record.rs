@@ -45,6 +45,9 @@ pub struct Record {
     pub sample_rate_hz: f64,
     /// RMS of the added noise, in the signal's unit (0 when noise-free).
     pub noise_rms: f64,
+    /// The signal-to-noise ratio of the record, dB (None: noise-free): the record's
+    /// `noise_snr_db`, or for a `[sensor]` record without one the SNR of the sensor's own noise.
+    pub noise_snr_db: Option<f64>,
     /// The summary scalars ([`crate::SUMMARY_COLUMNS`]) with the indicators of the signal.
     pub scalars: Vec<(&'static str, Option<f64>)>,
     /// The signal.
@@ -122,7 +125,8 @@ pub fn spec_key(spec: &DatasetSpec, label: &Label, case_key: &str) -> String {
     match case_key {
         "operating.speed_rpm" => "speed_rpm".into(),
         "operating.torque_nm" => "torque_nm".into(),
-        "simulation.sample_rate_hz" | "sensor.sample_rate_hz" => "signal.sample_rate_hz".into(),
+        "simulation.sample_rate_hz" => "signal.sample_rate_hz".into(),
+        "sensor.sample_rate_hz" if spec.signal.channel == SENSOR_SIGNAL => "signal.sample_rate_hz".into(),
         "analysis.signal" => "signal.channel".into(),
         k if spec.seed_keys.iter().any(|s| s == k) => {
             format!("seed_keys.{}", spec.seed_keys.iter().position(|s| s == k).unwrap_or(0))
@@ -265,7 +269,7 @@ fn measure(integrated: &Integrated, spec: &DatasetSpec, r: &PlannedRecord) -> Ca
     let Integrated { analyse, prepared, run, source } = integrated;
     let started = Instant::now();
     let mut summary = run.summary.clone();
-    let (signal, noise_rms, sample_rate_hz, sensed, analysis) = match source {
+    let (signal, noise_rms, noise_snr_db, sample_rate_hz, sensed, analysis) = match source {
         Source::Channel(recording) => {
             let clean = recording.get(&spec.signal.channel).unwrap_or(&[]);
             let noise_rms = r.noise_snr_db.map_or(0.0, |snr| noise_rms_at_snr(clean, snr));
@@ -283,7 +287,7 @@ fn measure(integrated: &Integrated, spec: &DatasetSpec, r: &PlannedRecord) -> Ca
             } else {
                 None
             };
-            (signal, noise_rms, prepared.run.sample_rate, sensed, analysis)
+            (signal, noise_rms, r.noise_snr_db, prepared.run.sample_rate, sensed, analysis)
         }
         Source::Sensor(sensor) => {
             let own = prepared.sensor.as_ref().map_or(SensorNoise::None, |s| s.options.noise);
@@ -292,10 +296,12 @@ fn measure(integrated: &Integrated, spec: &DatasetSpec, r: &PlannedRecord) -> Ca
             let record = SensorRecord::with_noise(fs, sensor.record.clean.clone(), noise, r.noise_seed);
             let signal: Vec<f32> = record.values.iter().map(|&v| v as f32).collect();
             let noise_rms = record.noise_rms;
+            let snr = (noise_rms > 0.0).then(|| 20.0 * (record.signal_std / noise_rms).log10());
+            let snr_db = r.noise_snr_db.or(snr);
             let sensed = Instant::now();
             let measured = SensorRun { record, ..sensor.clone() };
             let analysis = analyse.then(|| analyse_sensor(prepared, &measured)).transpose()?;
-            (signal, noise_rms, fs, sensed, analysis)
+            (signal, noise_rms, snr_db, fs, sensed, analysis)
         }
     };
     if let Some(a) = analysis {
@@ -308,6 +314,7 @@ fn measure(integrated: &Integrated, spec: &DatasetSpec, r: &PlannedRecord) -> Ca
         torque_nm: prepared.case.operating.torque_nm,
         sample_rate_hz,
         noise_rms,
+        noise_snr_db,
         scalars: summary.scalars(),
         signal,
         times: StageTimes {

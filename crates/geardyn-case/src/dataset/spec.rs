@@ -10,8 +10,8 @@
 //! set = ["simulation.duration_s=0.25"]   # --set overrides of the base for every record
 //!
 //! [signal]
-//! channel = "dte_m"                # the recorded time-series channel
-//! sample_rate_hz = 20000.0         # the record's rate (the simulation's output rate)
+//! channel = "dte_m"                # the recorded time-series channel, or "sensor" (the base's [sensor])
+//! sample_rate_hz = 20000.0         # the record's rate (the simulation's, or with "sensor" the sensor's)
 //!
 //! [split]                          # group-wise fractions; default 0.7 / 0.15 / 0.15
 //! train = 0.6
@@ -99,9 +99,11 @@ fn default_records_per_chunk() -> u32 {
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct SignalSpec {
-    /// A time-series channel of the run, e.g. `dte_m` or `acc1_v_m_s2`.
+    /// A time-series channel of the run, e.g. `dte_m` or `acc1_v_m_s2`, or `sensor`: the base
+    /// case's `[sensor]` record.
     pub channel: String,
-    /// The record's sample rate, Hz (set as `simulation.sample_rate_hz`).
+    /// The record's sample rate, Hz (set as `simulation.sample_rate_hz`; with `sensor` as
+    /// `sensor.sample_rate_hz`).
     pub sample_rate_hz: f64,
 }
 
@@ -231,6 +233,15 @@ impl DatasetSpec {
                     key,
                     "is not a key path",
                     "write section.key",
+                ));
+            }
+            if self.signal.channel == "sensor" && key.starts_with("sensor.") {
+                return Err(invalid(
+                    &format!("seed_keys.{i}"),
+                    key,
+                    "with signal.channel = \"sensor\" the sensor's noise is drawn from each record's noise_seed \
+                     (and the noise_snr_db axis), not from the case's [sensor] keys",
+                    "remove it: every record already has its own noise seed (the noise_seed column)",
                 ));
             }
         }

@@ -66,7 +66,8 @@ pub fn columns(spec: &DatasetSpec, signal_unit: &str) -> Vec<Column> {
             "noise_snr_db",
             "float64",
             "dB",
-            "signal-to-noise ratio of the signal, 10 log10(var(signal)/σ²) (null: noise-free)",
+            "signal-to-noise ratio of the signal, 10 log10(var(signal)/σ²) (the noise_snr_db axis, or a [sensor] \
+             record's own noise; null: noise-free)",
         ),
         col("noise_rms", "float64", signal_unit, "RMS σ of the white Gaussian noise added to the signal"),
         col("realisation", "int32", "1", "realisation of the grid point, 0-based"),
@@ -145,7 +146,7 @@ pub fn batch(spec: &DatasetSpec, labels: &[Label], records: &[Record]) -> Record
     put("group_id", i64s(&|r| Some(r.planned.group as i64)));
     put("speed_rpm", f64s(&|r| r.speed_rpm));
     put("torque_nm", f64s(&|r| r.torque_nm));
-    put("noise_snr_db", f64s(&|r| r.planned.noise_snr_db));
+    put("noise_snr_db", f64s(&|r| r.noise_snr_db));
     put("noise_rms", f64s(&|r| Some(r.noise_rms)));
     put("realisation", i32s(&|r| Some(r.planned.realisation as i32)));
     put("seed", i64s(&|r| Some(r.planned.seed as i64)));

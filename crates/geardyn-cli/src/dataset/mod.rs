@@ -1,6 +1,7 @@
-//! `geardyn dataset SPEC.toml --out DIR [--jobs N] [--shard i/N]` (SPEC §9): every record of
-//! the spec run in parallel (rayon) through the library's pipeline
-//! ([`geardyn_case::dataset::Dataset::run`]) with a progress bar in records per second; the
+//! `geardyn dataset SPEC.toml --out DIR [--jobs N] [--shard i/N]` (SPEC §9): the records of
+//! the spec run in parallel (rayon) through the library's pipeline, one work item per unit of
+//! records that share an integration ([`geardyn_case::dataset::Dataset::integration_units`],
+//! [`geardyn_case::dataset::Dataset::run_records`]), with a progress bar in records per second; the
 //! records of each chunk go to one Parquet file, written atomically when the chunk is complete
 //! (its rows in record order, so the bytes are the same for any `--jobs`); a re-run skips the
 //! finished chunks; `--shard i/N` runs the chunks c ≡ i (mod N).
@@ -112,10 +113,10 @@ pub fn run(options: &DatasetOptions) -> CliResult<DatasetOutcome> {
         .map_err(|e| CliError::usage(format!("cannot start {jobs} worker threads: {e}")))?;
     // One work item per integration: the records of one physical case that differ only in
     // their noise are integrated once (Dataset::integration_units).
-    let units = ds.integration_units(&todo);
+    let units = ds.integration_units(&todo, jobs);
     pool.install(|| {
         units.par_iter().try_for_each(|unit| {
-            for record in ds.run_unit(unit)? {
+            for record in ds.run_records(unit)? {
                 add(&clock.integration, record.times.integration);
                 add(&clock.sensor, record.times.sensor);
                 add(&clock.analysis, record.times.analysis);
