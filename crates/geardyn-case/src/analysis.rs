@@ -24,7 +24,7 @@ use geardyn::dynamics::Sample;
 use geardyn::signal::resample::mesh_locked_samples_per_rev;
 use geardyn::signal::{
     analysis::analyze_with, Analysis, AnalysisOptions, FftPlanner, GaussianNoise, HermiteResampler,
-    Indicators, PinionAngle, ResamplingCheck, SignalInput, TrackedSample, DIFFERENCE_FLOOR,
+    Indicators, PinionAngle, RecordTsa, ResamplingCheck, SignalInput, TrackedSample, DIFFERENCE_FLOOR,
 };
 use serde::{Deserialize, Serialize};
 
@@ -238,7 +238,15 @@ impl RunAnalyzer {
         Ok(RunAnalyzer {
             faulty_tooth_angle_rad: summary.faulty_tooth_angle_deg.map(f64::to_radians),
             resampler: HermiteResampler::new(n, fs, samples).map_err(model)?,
-            check: Some(ResamplingCheck::new(n, fs).map_err(model)?),
+            // Without noise the record is the noise-free signal: its own TSA is the check's fine
+            // one (bit for bit), so the check resamples only its coarse copy.
+            check: Some(
+                match noise {
+                    None => ResamplingCheck::sharing_fine(n, fs),
+                    Some(_) => ResamplingCheck::new(n, fs),
+                }
+                .map_err(model)?,
+            ),
             values: Vec::with_capacity(samples),
             noise,
             summary,
@@ -301,7 +309,8 @@ impl RunAnalyzer {
         let result = PLANNER.with(|planner| {
             let planner = &mut planner.borrow_mut();
             let a = analyse(planner, &values, resampler, shaft_hz, &summary, faulty_tooth_angle_rad)?;
-            let error = check.map(|c| c.finish(planner, &a.orders));
+            let record = RecordTsa { tsa: &a.tsa, difference: &a.decomposition.difference };
+            let error = check.map(|c| c.finish_with(planner, &a.orders, Some(record)));
             Ok::<_, geardyn::Error>((a, error))
         });
         match result {

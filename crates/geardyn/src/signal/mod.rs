@@ -36,7 +36,9 @@ pub use noise::GaussianNoise;
 pub use resample::AngleSignal;
 pub use sensor::{sensor_signal, Resonance, Sensor, SensorNoise, SensorOptions, SensorRecord};
 pub use spectrum::{amplitude_spectrum, welch_psd, FftPlanner, Psd, Spectrum, WelchOptions};
-pub use tracking::{resample_to_angle_with_rates, HermiteResampler, ResamplingCheck, TrackedSample};
+pub use tracking::{
+    resample_to_angle_with_rates, HermiteResampler, RecordTsa, ResamplingCheck, TrackedSample,
+};
 pub use tsa::{Decomposition, RegularOrders, Tsa};
 pub use window::Window;
 

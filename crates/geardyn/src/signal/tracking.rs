@@ -319,24 +319,45 @@ pub fn resample_to_angle_with_rates(
 /// would not cancel.
 #[derive(Debug, Clone)]
 pub struct ResamplingCheck {
-    fine: HermiteResampler,
+    /// The fine folded TSA (None: the analysed record's own, [`ResamplingCheck::sharing_fine`]).
+    fine: Option<HermiteResampler>,
     coarse: HermiteResampler,
     index: usize,
+}
+
+/// The analysed record's TSA and its difference signal, when they are the check's fine ones.
+#[derive(Debug, Clone, Copy)]
+pub struct RecordTsa<'a> {
+    /// The record's TSA.
+    pub tsa: &'a Tsa,
+    /// Its difference signal ([`decompose`] with the check's orders).
+    pub difference: &'a [f64],
 }
 
 impl ResamplingCheck {
     /// A check for samples at `sample_rate_hz` on `samples_per_rev` points per revolution.
     pub fn new(samples_per_rev: usize, sample_rate_hz: f64) -> Result<Self> {
         Ok(ResamplingCheck {
-            fine: HermiteResampler::folding(samples_per_rev, sample_rate_hz)?,
+            fine: Some(HermiteResampler::folding(samples_per_rev, sample_rate_hz)?),
             coarse: HermiteResampler::folding(samples_per_rev, 0.5 * sample_rate_hz)?,
             index: 0,
         })
     }
 
+    /// A check whose fine TSA is the analysed record's own: for a record that is the
+    /// noise-free signal pushed here, resampled on the same grid by a [`HermiteResampler`] fed
+    /// the same samples, so its TSA is the fine folded one bit for bit (the same τ, the same
+    /// sums in the same order) and need not be resampled twice. Finish with
+    /// [`ResamplingCheck::finish_with`].
+    pub fn sharing_fine(samples_per_rev: usize, sample_rate_hz: f64) -> Result<Self> {
+        Ok(ResamplingCheck { fine: None, ..ResamplingCheck::new(samples_per_rev, sample_rate_hz)? })
+    }
+
     /// Adds the next sample.
     pub fn push(&mut self, s: TrackedSample) {
-        self.fine.push(s);
+        if let Some(fine) = &mut self.fine {
+            fine.push(s);
+        }
         if self.index % 2 == 0 {
             self.coarse.push(s);
         }
@@ -345,11 +366,33 @@ impl ResamplingCheck {
 
     /// The estimate E (see the type's documentation), relative to the TSA's AC RMS.
     pub fn finish(self, planner: &mut FftPlanner, orders: &RegularOrders) -> Result<f64> {
-        let fine = self.fine.finish_tsa()?;
+        self.finish_with(planner, orders, None)
+    }
+
+    /// [`ResamplingCheck::finish`], the fine TSA taken from `record` when the check was made
+    /// [`ResamplingCheck::sharing_fine`] (which then needs it).
+    pub fn finish_with(
+        self,
+        planner: &mut FftPlanner,
+        orders: &RegularOrders,
+        record: Option<RecordTsa<'_>>,
+    ) -> Result<f64> {
+        let (ac, d_fine) = match (self.fine, record) {
+            (Some(fine), _) => {
+                let tsa = fine.finish_tsa()?;
+                (variance(&tsa.values).sqrt(), decompose(planner, &tsa, orders)?.difference)
+            }
+            (None, Some(r)) => (variance(&r.tsa.values).sqrt(), r.difference.to_vec()),
+            (None, None) => {
+                return Err(Error::InvalidParameter {
+                    name: "resampling check",
+                    value: 0.0,
+                    rule: "a check sharing the record's fine TSA needs that TSA to finish",
+                })
+            }
+        };
         let coarse = self.coarse.finish_tsa()?;
-        let d_fine = decompose(planner, &fine, orders)?.difference;
         let d_coarse = decompose(planner, &coarse, orders)?.difference;
-        let ac = variance(&fine.values).sqrt();
         let diff: Vec<f64> = d_fine.iter().zip(&d_coarse).map(|(a, b)| a - b).collect();
         Ok(if ac > 0.0 { rms(&diff) / ac } else { 0.0 })
     }
@@ -383,6 +426,38 @@ mod tests {
     }
 
     #[test]
+    fn a_check_sharing_the_records_tsa_gives_the_same_estimate() {
+        // A mesh-like signal (19 teeth, a sharp harmonic series) at a varying speed: the check
+        // with its own fine TSA and the one taking the record's give the same E, bit for bit.
+        let (fs, n) = (5000.0, 19 * 16);
+        let theta = |t: f64| 0.3 + 2.0 * PI * 10.0 * t + 0.02 * (25.0 * t).sin();
+        let omega = |t: f64| 2.0 * PI * 10.0 + 0.5 * (25.0 * t).cos();
+        let x = |t: f64| (1..8).map(|k| (19.0 * k as f64 * theta(t)).sin() / k as f64).sum::<f64>();
+        let mut record = HermiteResampler::new(n, fs, 0).unwrap();
+        let mut own = ResamplingCheck::new(n, fs).unwrap();
+        let mut sharing = ResamplingCheck::sharing_fine(n, fs).unwrap();
+        for i in 0..2100 {
+            let t = i as f64 / fs;
+            let h = 1e-6;
+            let rate = (x(t + h) - x(t - h)) / (2.0 * h);
+            let s = TrackedSample { theta: theta(t), omega: omega(t), value: x(t), rate };
+            record.push(s);
+            own.push(s);
+            sharing.push(s);
+        }
+        let mut planner = FftPlanner::new();
+        let orders = RegularOrders::new(19);
+        let tsa = record.finish_tsa().unwrap();
+        let difference = decompose(&mut planner, &tsa, &orders).unwrap().difference;
+        let e_own = own.finish(&mut planner, &orders).unwrap();
+        let shared = RecordTsa { tsa: &tsa, difference: &difference };
+        let e_shared = sharing.clone().finish_with(&mut planner, &orders, Some(shared)).unwrap();
+        assert!(e_own > 0.0);
+        assert_eq!(e_own.to_bits(), e_shared.to_bits(), "{e_own} {e_shared}");
+        assert!(sharing.finish(&mut planner, &orders).is_err(), "a sharing check needs the record's TSA");
+    }
+
+    #[test]
     fn the_folded_tsa_is_the_tsa_of_the_signal() {
         // A speed that varies, a record starting at an arbitrary angle, 3.6 revolutions.
         let fs = 2000.0;
@@ -401,7 +476,9 @@ mod tests {
         let b = folded.finish_tsa().unwrap();
         assert_eq!((a.revolutions, b.revolutions), (3, 3));
         for (u, v) in a.values.iter().zip(&b.values) {
-            assert!((u - v).abs() < 1e-14, "{u} {v}");
+            // The same sums in the same order: bit for bit (what ResamplingCheck::sharing_fine
+            // relies on).
+            assert_eq!(u.to_bits(), v.to_bits(), "{u} {v}");
         }
     }
 
