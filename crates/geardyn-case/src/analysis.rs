@@ -125,6 +125,8 @@ pub struct RunAnalyzer {
     /// The resampling-error measurement (None for a band-limited sensor record, whose
     /// half-rate copy would alias: the floor then stays [`DIFFERENCE_FLOOR`]).
     check: Option<ResamplingCheck>,
+    /// The resampling error E measured before on the same noise-free signal (then no check).
+    known_error: Option<f64>,
     noise: Option<GaussianNoise>,
     faulty_tooth_angle_rad: Option<f64>,
     /// Written samples still to skip before the analysed window.
@@ -248,10 +250,20 @@ impl RunAnalyzer {
                 .map_err(model)?,
             ),
             values: Vec::with_capacity(samples),
+            known_error: None,
             noise,
             summary,
             skip,
         })
+    }
+
+    /// Takes the resampling error E (`AnalysisSummary::resampling_error`) of an analysis of
+    /// the same noise-free signal with the same settings instead of measuring it again: the
+    /// check sees only the noise-free samples, so E does not depend on the noise (a data set's
+    /// realisations of one physical case measure it once).
+    pub fn with_known_resampling_error(&mut self, e: f64) {
+        self.check = None;
+        self.known_error = Some(e);
     }
 
     /// Adds a simulation sample.
@@ -284,7 +296,9 @@ impl RunAnalyzer {
 
     /// Runs the analysis. Never fails: what cannot be computed is a warning.
     pub fn finish(self) -> RunAnalysis {
-        let RunAnalyzer { mut summary, values, resampler, check, faulty_tooth_angle_rad, .. } = self;
+        let RunAnalyzer {
+            mut summary, values, resampler, check, known_error, faulty_tooth_angle_rad, ..
+        } = self;
         let shaft_hz = resampler.mean_shaft_frequency();
         let revolutions = shaft_hz * values.len().saturating_sub(1) as f64 / summary.sample_rate_hz;
         let (lo, hi) =
@@ -310,7 +324,10 @@ impl RunAnalyzer {
             let planner = &mut planner.borrow_mut();
             let a = analyse(planner, &values, resampler, shaft_hz, &summary, faulty_tooth_angle_rad)?;
             let record = RecordTsa { tsa: &a.tsa, difference: &a.decomposition.difference };
-            let error = check.map(|c| c.finish_with(planner, &a.orders, Some(record)));
+            let error = match known_error {
+                Some(e) => Some(Ok(e)),
+                None => check.map(|c| c.finish_with(planner, &a.orders, Some(record))),
+            };
             Ok::<_, geardyn::Error>((a, error))
         });
         match result {

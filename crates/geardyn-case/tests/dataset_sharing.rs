@@ -228,3 +228,40 @@ fn sensor_seed_keys_are_refused_with_the_sensor_signal() {
         other => panic!("expected a seed_keys.0 error, got {other:?}"),
     }
 }
+
+#[test]
+fn the_resampling_error_of_one_noise_free_signal_is_measured_once() {
+    use geardyn_case::analysis::settings;
+    use geardyn_case::{simulate_recorded, RunAnalyzer};
+    let path = root().join("examples/paper-crack-20.toml");
+    let sets =
+        ["simulation.revolutions=2", "simulation.settle_revolutions=0.5", "simulation.sample_rate_hz=20000"];
+    let case = LoadedCase::from_file(&path, &sets.map(String::from)).unwrap();
+    let p = prepare(&case).unwrap();
+    let (_, rec) = simulate_recorded(&p).unwrap();
+    let (theta, omega) = (rec.get("theta1_rad").unwrap(), rec.get("omega1_rad_s").unwrap());
+    let (dte, rate) = (rec.get("dte_m").unwrap(), rec.get("dte_rate_m_s").unwrap());
+    // The same noise-free DTE measured with noise of three seeds; the third takes the first's E.
+    let analyse = |seed: u64, known: Option<f64>| {
+        let mut section = p.case.analysis.clone();
+        section.sensor_noise_rms_m = 1e-7;
+        section.noise_seed = seed;
+        let mut a = RunAnalyzer::new(settings(&section, &p).unwrap(), dte.len()).unwrap();
+        if let Some(e) = known {
+            a.with_known_resampling_error(e);
+        }
+        for i in 0..dte.len() {
+            a.push(theta[i], omega[i], dte[i], rate[i]);
+        }
+        a.finish()
+    };
+    let (one, two) = (analyse(1, None), analyse(2, None));
+    let e = one.summary.resampling_error.expect("measured");
+    assert_eq!(Some(e.to_bits()), two.summary.resampling_error.map(f64::to_bits), "E does not see the noise");
+    let reused = analyse(2, Some(e));
+    let json = |a: &geardyn_case::RunAnalysis| {
+        (serde_json::to_string(&a.summary).unwrap(), serde_json::to_string(&a.indicators).unwrap())
+    };
+    assert_eq!(json(&reused), json(&two), "the same summary and indicators, bit for bit");
+    assert_ne!(json(&one).1, json(&two).1, "the noise differs");
+}

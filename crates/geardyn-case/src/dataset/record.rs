@@ -205,9 +205,11 @@ pub fn run_records(
     let start = Instant::now();
     let integrated = integrate(base, spec, label, first, stiffness)?;
     let share = start.elapsed() / rs.len() as u32;
+    let mut check = None;
     rs.iter()
         .map(|r| {
-            let mut record = measure(&integrated, spec, r).map_err(|e| in_spec_terms(spec, label, r, e))?;
+            let mut record =
+                measure(&integrated, spec, r, &mut check).map_err(|e| in_spec_terms(spec, label, r, e))?;
             record.times.integration = share;
             Ok(record)
         })
@@ -265,7 +267,14 @@ pub fn needs_sensor() -> InvalidKey {
 
 /// One record from an integration: its noise (the record's SNR and noise seed) and the
 /// indicators of the noisy signal (skipped when the base case says `[analysis] enabled = false`).
-fn measure(integrated: &Integrated, spec: &DatasetSpec, r: &PlannedRecord) -> CaseResult<Record> {
+/// `check` is the resampling error of the integration's noise-free signal once a record has
+/// measured it (the same for all its records: [`RunAnalyzer::with_known_resampling_error`]).
+fn measure(
+    integrated: &Integrated,
+    spec: &DatasetSpec,
+    r: &PlannedRecord,
+    check: &mut Option<f64>,
+) -> CaseResult<Record> {
     let Integrated { analyse, prepared, run, source } = integrated;
     let started = Instant::now();
     let mut summary = run.summary.clone();
@@ -282,8 +291,13 @@ fn measure(integrated: &Integrated, spec: &DatasetSpec, r: &PlannedRecord) -> Ca
                 let mut settings = settings(&section, prepared)?;
                 settings.first_sample = Some(0); // the whole record, so the analysed noise is the stored noise
                 let mut analyzer = RunAnalyzer::new(settings, clean.len())?;
+                if let Some(e) = *check {
+                    analyzer.with_known_resampling_error(e);
+                }
                 feed(&mut analyzer, recording, &spec.signal.channel, clean, prepared.run.sample_rate);
-                Some(analyzer.finish())
+                let analysis = analyzer.finish();
+                *check = check.or(analysis.summary.resampling_error);
+                Some(analysis)
             } else {
                 None
             };
