@@ -18,6 +18,17 @@ fn dataset(text: &str) -> Dataset {
     Dataset::from_toml(text, &root().join("examples/spec.toml")).unwrap()
 }
 
+/// Asserts that `result` is the error of spec key `key` with `rule` in its rule.
+fn assert_key_error<T: std::fmt::Debug>(result: Result<T, CaseError>, key: &str, rule: &str) {
+    match result {
+        Err(CaseError::Invalid(k)) => {
+            assert_eq!(k.key, key);
+            assert!(k.rule.contains(rule), "{}", k.rule);
+        }
+        other => panic!("expected a {key} error, got {other:?}"),
+    }
+}
+
 fn indicator(r: &Record, name: &str) -> Option<f64> {
     r.scalars.iter().find(|(n, _)| *n == name).unwrap_or_else(|| panic!("no scalar {name}")).1
 }
@@ -171,13 +182,7 @@ fn the_sensor_signal_needs_a_sensor_section() {
     );
     let text = text.replace("\"simulation.duration_s=0.05\", ", "");
     let ds = dataset(&text);
-    match ds.preflight() {
-        Err(CaseError::Invalid(k)) => {
-            assert_eq!(k.key, "signal.channel");
-            assert!(k.rule.contains("no [sensor] section"), "{}", k.rule);
-        }
-        other => panic!("expected a signal.channel error, got {other:?}"),
-    }
+    assert_key_error(ds.preflight(), "signal.channel", "no [sensor] section");
 }
 
 #[test]
@@ -220,13 +225,11 @@ fn a_cached_mesh_stiffness_is_the_one_built_afresh() {
 #[test]
 fn sensor_seed_keys_are_refused_with_the_sensor_signal() {
     let text = SENSOR.replace("realisations = 2\n", "realisations = 2\nseed_keys = [\"sensor.seed\"]\n");
-    match Dataset::from_toml(&text, &root().join("examples/spec.toml")) {
-        Err(CaseError::Invalid(k)) => {
-            assert_eq!(k.key, "seed_keys.0");
-            assert!(k.rule.contains("noise_seed"), "{}", k.rule);
-        }
-        other => panic!("expected a seed_keys.0 error, got {other:?}"),
-    }
+    assert_key_error(
+        Dataset::from_toml(&text, &root().join("examples/spec.toml")),
+        "seed_keys.0",
+        "noise_seed",
+    );
 }
 
 #[test]
