@@ -87,12 +87,13 @@ impl StiffnessCache {
     /// one (kept).
     pub fn mesh(&self, geometry: &Geometry, options: &StiffnessOptions) -> geardyn::Result<MeshStiffness> {
         let lock = || self.entries.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some((_, _, mesh)) = lock().iter().find(|(g, o, _)| g == geometry && o == options) {
+        let same = |(g, o, _): &&(Geometry, StiffnessOptions, MeshStiffness)| g == geometry && o == options;
+        if let Some((_, _, mesh)) = lock().iter().find(same) {
             return Ok(mesh.clone());
         }
         let mesh = MeshStiffness::build(geometry, options)?;
         let mut entries = lock();
-        if !entries.iter().any(|(g, o, _)| g == geometry && o == options) {
+        if !entries.iter().any(|e| same(&e)) {
             if entries.len() == Self::CAPACITY {
                 entries.pop_front();
             }

@@ -313,7 +313,16 @@ fn measure(
             let snr = (noise_rms > 0.0).then(|| 20.0 * (record.signal_std / noise_rms).log10());
             let snr_db = r.noise_snr_db.or(snr);
             let sensed = Instant::now();
-            let measured = SensorRun { record, ..sensor.clone() };
+            // The integration's run with this record's noisy record (not a clone of the
+            // noise-free one that is then replaced).
+            let measured = SensorRun {
+                signal: sensor.signal.clone(),
+                unit: sensor.unit.clone(),
+                start_s: sensor.start_s,
+                record,
+                theta1_rad: sensor.theta1_rad.clone(),
+                omega1_rad_s: sensor.omega1_rad_s.clone(),
+            };
             let analysis = analyse.then(|| analyse_sensor(prepared, &measured)).transpose()?;
             (signal, noise_rms, snr_db, fs, sensed, analysis)
         }
