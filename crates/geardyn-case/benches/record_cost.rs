@@ -46,7 +46,8 @@ fn record_cost(c: &mut Criterion) {
 
 /// The analysis at a 1 MHz output rate (the rate of the note: order tracking then had
 /// ~28 % of the run): `examples/paper.toml` (torsional, 4 written + 2 settling revolutions at
-/// 1200 rpm) written at 1 MHz, with and without its analysis of the DTE.
+/// 1200 rpm) written at 1 MHz, with and without its analysis of the DTE (with and without
+/// sensor noise).
 fn analysis_at_1_mhz(c: &mut Criterion) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/paper.toml");
     let case = |extra: &[&str]| {
@@ -57,6 +58,8 @@ fn analysis_at_1_mhz(c: &mut Criterion) {
     let cases = [
         ("integration only (analysis.enabled = false)", case(&["analysis.enabled=false"])),
         ("integration + analysis of dte", case(&[])),
+        // With noise the record is not the noise-free signal: three resamplers, not two.
+        ("integration + analysis of dte with sensor noise", case(&["analysis.sensor_noise_rms_m=1e-8"])),
     ];
     let mut group = c.benchmark_group("paper.toml written at 1 MHz");
     group.sample_size(10);

@@ -23,8 +23,10 @@ use std::f64::consts::{PI, TAU};
 use geardyn::dynamics::Sample;
 use geardyn::signal::resample::mesh_locked_samples_per_rev;
 use geardyn::signal::{
-    analysis::analyze_with, Analysis, AnalysisOptions, FftPlanner, GaussianNoise, HermiteResampler,
-    Indicators, PinionAngle, RecordTsa, ResamplingCheck, SignalInput, TrackedSample, DIFFERENCE_FLOOR,
+    analysis::{analyze_with, spectra_of},
+    tsa::decompose,
+    Analysis, AnalysisOptions, AngleSignal, FftPlanner, GaussianNoise, HermiteResampler, Indicators,
+    PinionAngle, RecordTsa, ResamplingCheck, SignalInput, TrackedSample, Tsa, DIFFERENCE_FLOOR,
 };
 use serde::{Deserialize, Serialize};
 
@@ -112,8 +114,55 @@ pub struct RunAnalysis {
     pub summary: AnalysisSummary,
     /// The indicators (`summary.json` → `indicators`), None when the analysis could not run.
     pub indicators: Option<Indicators>,
-    /// The whole analysis (for plots), None when it could not run.
+    /// The whole analysis (for plots), None when it could not run. Its `spectra` are None
+    /// until [`RunAnalysis::compute_spectra`].
     pub analysis: Option<Analysis>,
+    /// The analysed record and its order-tracked copy, kept for [`RunAnalysis::compute_spectra`].
+    record: Option<AnalysedRecord>,
+}
+
+/// What [`RunAnalysis::compute_spectra`] needs: the analysed time record and its angle-domain
+/// copy.
+#[derive(Debug)]
+struct AnalysedRecord {
+    values: Vec<f64>,
+    angle: AngleSignal,
+}
+
+impl RunAnalysis {
+    /// An analysis without indicators (the reason is in the summary's warnings).
+    fn without_indicators(summary: AnalysisSummary) -> RunAnalysis {
+        RunAnalysis { summary, indicators: None, analysis: None, record: None }
+    }
+
+    /// Computes the spectra of the analysis (time spectrum, Welch PSD, order spectrum and its
+    /// lines: `analysis.spectra`), which only plots show. They are left out of the run itself:
+    /// on a long record they are FFTs of the whole record and cost more than the TSA and the
+    /// indicators (at 1 MHz, more than the integration). Bit for bit what the whole chain gives.
+    /// Nothing to do when the analysis did not run or the spectra are there.
+    pub fn compute_spectra(&mut self) -> CaseResult<()> {
+        let (Some(a), Some(record)) = (&mut self.analysis, self.record.take()) else { return Ok(()) };
+        let input = SignalInput {
+            values: &record.values,
+            sample_rate_hz: self.summary.sample_rate_hz,
+            pinion_angle: PinionAngle::Tracked { signal: &record.angle, shaft_hz: a.shaft_hz },
+            pinion_teeth: self.summary.teeth[0],
+            gear_teeth: Some(self.summary.teeth[1]),
+            faulty_tooth_angle_rad: None,
+        };
+        let spectra = PLANNER.with(|planner| {
+            spectra_of(&mut planner.borrow_mut(), &input, &record.angle, a.tsa.revolutions, &run_options())
+        });
+        a.spectra =
+            Some(spectra.map_err(|source| CaseError::Model { context: "the spectra".into(), source })?);
+        Ok(())
+    }
+}
+
+/// The chain's options for a run: the defaults, the spectra left for
+/// [`RunAnalysis::compute_spectra`].
+fn run_options() -> AnalysisOptions {
+    AnalysisOptions { spectra: false, ..AnalysisOptions::default() }
 }
 
 /// Streams a run's samples into the analysis.
@@ -237,18 +286,18 @@ impl RunAnalyzer {
         });
         let samples = samples.saturating_sub(skip);
         let noise = (summary.sensor_noise_rms_m > 0.0).then(|| GaussianNoise::new(summary.noise_seed));
+        let mut resampler = HermiteResampler::new(n, fs, samples).map_err(model)?;
+        if noise.is_some() {
+            // The noise-free copy rides along the measured record, at the same τ.
+            resampler = resampler.with_companion();
+        }
         Ok(RunAnalyzer {
             faulty_tooth_angle_rad: summary.faulty_tooth_angle_deg.map(f64::to_radians),
-            resampler: HermiteResampler::new(n, fs, samples).map_err(model)?,
-            // Without noise the record is the noise-free signal: its own TSA is the check's fine
-            // one (bit for bit), so the check resamples only its coarse copy.
-            check: Some(
-                match noise {
-                    None => ResamplingCheck::sharing_fine(n, fs),
-                    Some(_) => ResamplingCheck::new(n, fs),
-                }
-                .map_err(model)?,
-            ),
+            resampler,
+            // The check's fine TSA is the record's own (without noise the record is the
+            // noise-free signal) or its companion's (the noise-free copy, with noise): bit for
+            // bit a fine resampler's, so the check resamples only its coarse copy.
+            check: Some(ResamplingCheck::sharing_fine(n, fs).map_err(model)?),
             values: Vec::with_capacity(samples),
             known_error: None,
             noise,
@@ -263,6 +312,7 @@ impl RunAnalyzer {
     /// realisations of one physical case measure it once).
     pub fn with_known_resampling_error(&mut self, e: f64) {
         self.check = None;
+        self.resampler.drop_companion();
         self.known_error = Some(e);
     }
 
@@ -290,7 +340,11 @@ impl RunAnalyzer {
         if let Some(c) = &mut self.check {
             c.push(clean);
         }
-        self.resampler.push(TrackedSample { value: measured, ..clean });
+        self.resampler.push_with_companion(
+            TrackedSample { value: measured, ..clean },
+            clean.value,
+            clean.rate,
+        );
         self.values.push(measured);
     }
 
@@ -308,7 +362,7 @@ impl RunAnalyzer {
                 "indicators omitted: the analysed signal is constant to rounding (from {lo:e} to {hi:e}), so ratios of \
                  its fluctuations measure rounding only (e.g. a rattle run whose teeth never touch)"
             ));
-            return RunAnalysis { summary, indicators: None, analysis: None };
+            return RunAnalysis::without_indicators(summary);
         }
         // One revolution of N grid points spans 2π (N − 1)/N; a record of exactly one revolution
         // (both ends written) covers that whatever the last digits of its mean speed.
@@ -318,20 +372,21 @@ impl RunAnalyzer {
                  time-synchronous average needs at least one whole revolution; set \
                  simulation.revolutions = 1 or more"
             ));
-            return RunAnalysis { summary, indicators: None, analysis: None };
+            return RunAnalysis::without_indicators(summary);
         }
         let result = PLANNER.with(|planner| {
             let planner = &mut planner.borrow_mut();
-            let a = analyse(planner, &values, resampler, shaft_hz, &summary, faulty_tooth_angle_rad)?;
-            let record = RecordTsa { tsa: &a.tsa, difference: &a.decomposition.difference };
-            let error = match known_error {
-                Some(e) => Some(Ok(e)),
-                None => check.map(|c| c.finish_with(planner, &a.orders, Some(record))),
+            let (a, angle, companion) =
+                analyse(planner, &values, resampler, shaft_hz, &summary, faulty_tooth_angle_rad)?;
+            let error = match (known_error, check) {
+                (Some(e), _) => Some(Ok(e)),
+                (None, None) => None,
+                (None, Some(c)) => Some(finish_check(planner, c, &a, companion)),
             };
-            Ok::<_, geardyn::Error>((a, error))
+            Ok::<_, geardyn::Error>((a, angle, error))
         });
         match result {
-            Ok((mut a, error)) => {
+            Ok((mut a, angle, error)) => {
                 match error {
                     None => summary.warnings.push(format!(
                         "the resampling error is not measured on the sensor's band-limited record (its half-rate \
@@ -351,11 +406,12 @@ impl RunAnalyzer {
                 summary.residual_level = Some(a.residual_level);
                 summary.difference_floor = Some(a.difference_floor);
                 summary.warnings.extend(floor_notes(&a));
-                RunAnalysis { summary, indicators: Some(a.indicators), analysis: Some(a) }
+                let record = Some(AnalysedRecord { values, angle });
+                RunAnalysis { summary, indicators: Some(a.indicators), analysis: Some(a), record }
             }
             Err(e) => {
                 summary.warnings.push(format!("indicators omitted: the signal analysis failed: {e}"));
-                RunAnalysis { summary, indicators: None, analysis: None }
+                RunAnalysis::without_indicators(summary)
             }
         }
     }
@@ -365,7 +421,29 @@ impl RunAnalyzer {
 /// rounding (double precision resolves 2.2e-16; a real mesh signal varies by far more).
 const CONSTANT_SIGNAL_RELATIVE: f64 = 1e-9;
 
-/// The analysis chain on the order-tracked record.
+/// The resampling check's E, its fine TSA the noise-free companion's when the record has one,
+/// else the record's own.
+fn finish_check(
+    planner: &mut FftPlanner,
+    check: ResamplingCheck,
+    a: &Analysis,
+    companion: Option<geardyn::Result<Tsa>>,
+) -> geardyn::Result<f64> {
+    match companion {
+        None => {
+            let record = RecordTsa { tsa: &a.tsa, difference: &a.decomposition.difference };
+            check.finish_with(planner, &a.orders, Some(record))
+        }
+        Some(tsa) => {
+            let tsa = tsa?;
+            let difference = decompose(planner, &tsa, &a.orders)?.difference;
+            check.finish_with(planner, &a.orders, Some(RecordTsa { tsa: &tsa, difference: &difference }))
+        }
+    }
+}
+
+/// The analysis chain on the order-tracked record (without the spectra, [`run_options`]), the
+/// angle-domain signal, and the TSA of the noise-free companion if there is one.
 fn analyse(
     planner: &mut FftPlanner,
     values: &[f64],
@@ -373,8 +451,8 @@ fn analyse(
     shaft_hz: f64,
     summary: &AnalysisSummary,
     faulty_tooth_angle_rad: Option<f64>,
-) -> geardyn::Result<Analysis> {
-    let angle = resampler.finish()?;
+) -> geardyn::Result<(Analysis, AngleSignal, Option<geardyn::Result<Tsa>>)> {
+    let (angle, companion) = resampler.finish_with_companion()?;
     let input = SignalInput {
         values,
         sample_rate_hz: summary.sample_rate_hz,
@@ -383,7 +461,8 @@ fn analyse(
         gear_teeth: Some(summary.teeth[1]),
         faulty_tooth_angle_rad,
     };
-    analyze_with(planner, &input, &AnalysisOptions::default())
+    let analysis = analyze_with(planner, &input, &run_options())?;
+    Ok((analysis, angle, companion))
 }
 
 /// Raises the analysis' floor to the measured resampling error E when E is above the default.
@@ -513,7 +592,7 @@ pub fn analyse_sensor(p: &Prepared, s: &SensorRun) -> CaseResult<RunAnalysis> {
 pub fn skipped_analysis(p: &Prepared) -> CaseResult<RunAnalysis> {
     let mut summary = settings(&p.case.analysis, p)?;
     summary.warnings.push("indicators omitted: [analysis] enabled = false".into());
-    Ok(RunAnalysis { summary, indicators: None, analysis: None })
+    Ok(RunAnalysis::without_indicators(summary))
 }
 
 /// The settings of `case` for `prepared`: a shortcut used by `simulate`.

@@ -282,6 +282,12 @@ pub enum Error {
         what: &'static str,
     },
 
+    /// An analysis made without its spectra was asked for them.
+    #[error(
+        "the spectra were left out of this analysis (AnalysisOptions::spectra = false): analyse          with spectra = true or compute them with signal::analysis::spectra_of"
+    )]
+    SpectraNotComputed,
+
     /// The first mesh harmonic (with its analysed sidebands) is not below the Nyquist frequency.
     #[error(
         "the mesh frequency {mesh_hz:.4} Hz and its sidebands up to order {highest_order} of the \

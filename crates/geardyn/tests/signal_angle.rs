@@ -9,15 +9,21 @@
 //!   error·√R/σ within ±10 % of 1 at each R (the RMS over N = 1000 noise samples has a relative
 //!   spread of 1/√(2N) ≈ 2.2 %, so ±10 % is 4.5 of those);
 //! - the TSA's index 0 is pinion angle 0 whatever angle the record starts at;
+//! - the spectra left out of an analysis (`AnalysisOptions::spectra` = false) and computed later
+//!   with `spectra_of` are those of the whole chain bit for bit, and leaving them out changes
+//!   nothing else;
 //! - bad angle input (short, not increasing, wrong length) is a typed error.
 
 mod signal_common;
 
 use std::f64::consts::PI;
 
+use geardyn::signal::analysis::spectra_of;
 use geardyn::signal::resample::{constant_speed_angle, resample_to_angle};
 use geardyn::signal::tsa::time_synchronous_average;
-use geardyn::signal::{amplitude_spectrum, analyze, FftPlanner, LineKind, PinionAngle, SignalInput, Window};
+use geardyn::signal::{
+    amplitude_spectrum, analyze, AnalysisOptions, FftPlanner, LineKind, PinionAngle, SignalInput, Window,
+};
 use geardyn::Error;
 use signal_common::{healthy_mesh, Gaussian};
 
@@ -83,13 +89,55 @@ fn order_tracking_recovers_clean_orders_under_speed_fluctuation() {
     };
     let analysis = analyze(&input, &Default::default()).unwrap();
     assert!((analysis.shaft_hz - 20.0).abs() < 0.01, "{}", analysis.shaft_hz);
-    let mesh = analysis.lines.iter().find(|l| l.kind == LineKind::MeshHarmonic && l.harmonic == 1).unwrap();
+    let lines = &analysis.spectra.as_ref().expect("the default options compute the spectra").lines;
+    let mesh = lines.iter().find(|l| l.kind == LineKind::MeshHarmonic && l.harmonic == 1).unwrap();
     assert!((mesh.amplitude - 1.0).abs() < 1e-3 && (mesh.frequency - 19.0).abs() < 1e-3, "{mesh:?}");
-    let second = analysis.lines.iter().find(|l| l.kind == LineKind::MeshHarmonic && l.harmonic == 2).unwrap();
+    let second = lines.iter().find(|l| l.kind == LineKind::MeshHarmonic && l.harmonic == 2).unwrap();
     assert!((second.amplitude - 0.3).abs() < 1e-3, "{second:?}");
-    for l in analysis.lines.iter().filter(|l| l.kind == LineKind::PinionSideband) {
+    for l in lines.iter().filter(|l| l.kind == LineKind::PinionSideband) {
         assert!(l.amplitude < 1e-3, "{l:?}");
     }
+}
+
+#[test]
+fn spectra_left_out_and_computed_later_are_the_same_bits() {
+    // A mesh tone with a once-per-revolution modulation and white noise, at a fluctuating speed,
+    // 5.3 revolutions (the order spectrum takes the 5 whole ones).
+    let (fs, f1) = (10_000.0, 20.0);
+    let theta = fluctuating_angle(2650, fs, f1, 0.05, 3.0);
+    let mut noise = Gaussian::new(7);
+    let x: Vec<f64> =
+        theta.iter().map(|&th| (19.0 * th).cos() * (1.0 + 0.2 * th.cos()) + 0.01 * noise.sample()).collect();
+    let angle = resample_to_angle(&x, &theta, 19 * 30).unwrap();
+    let input = SignalInput {
+        values: &x,
+        sample_rate_hz: fs,
+        pinion_angle: PinionAngle::Tracked { signal: &angle, shaft_hz: f1 },
+        pinion_teeth: 19,
+        gear_teeth: Some(34),
+        faulty_tooth_angle_rad: None,
+    };
+    let full = analyze(&input, &AnalysisOptions::default()).unwrap();
+    let lean_options = AnalysisOptions { spectra: false, ..AnalysisOptions::default() };
+    let lean = analyze(&input, &lean_options).unwrap();
+    assert!(lean.spectra.is_none());
+    let spectra = full.spectra.clone().expect("the default computes the spectra");
+    assert_eq!(full.tsa.revolutions, 5);
+    assert_eq!(spectra.order_spectrum.samples, 5 * 19 * 30);
+    assert!(lean.indicators.fm4.is_some(), "the noise gives a difference signal above the floor");
+    // Debug prints every f64 as its shortest round trip: equal strings are equal bits.
+    let without = |a: &geardyn::signal::Analysis| {
+        format!("{:?}", geardyn::signal::Analysis { spectra: None, ..a.clone() })
+    };
+    assert_eq!(without(&full), format!("{lean:?}"));
+    let later =
+        spectra_of(&mut FftPlanner::new(), &input, &angle, lean.tsa.revolutions, &lean_options).unwrap();
+    assert_eq!(format!("{later:?}"), format!("{spectra:?}"));
+    // Asking for more revolutions than the angle signal holds is an error, not a panic.
+    assert!(matches!(
+        spectra_of(&mut FftPlanner::new(), &input, &angle, 6, &lean_options),
+        Err(Error::SignalTooShort { .. })
+    ));
 }
 
 #[test]

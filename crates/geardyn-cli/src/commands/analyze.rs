@@ -9,6 +9,7 @@
 use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
+use geardyn::signal::analysis::Spectra;
 use geardyn::signal::{
     analyze, Analysis, AnalysisOptions, PinionAngle, SignalInput, SignalStatistics, Window,
 };
@@ -119,7 +120,8 @@ pub fn run(args: &AnalyzeArgs) -> CliResult<()> {
             source,
         )
     })?;
-    let report = AnalysisReport::new(&analysis, &args.signal.display().to_string(), &args.column);
+    let spectra = analysis.computed_spectra().map_err(|source| CliError::model("the spectra", source))?;
+    let report = AnalysisReport::new(&analysis, spectra, &args.signal.display().to_string(), &args.column);
     let json = serde_json::to_string_pretty(&report).expect("a report of numbers serialises");
     if args.json {
         print_stdout(&format!("{json}\n"));
@@ -127,10 +129,10 @@ pub fn run(args: &AnalyzeArgs) -> CliResult<()> {
         print_stdout(&report.to_text());
     }
     if let Some(dir) = &args.out {
-        write_outputs(dir, &analysis, &json)?;
+        write_outputs(dir, &analysis, spectra, &json)?;
         if args.plot {
             let time = signal::SignalTrace { name: &args.column, values: &columns[0], fs: args.fs };
-            signal::save_all(dir, "", &analysis, &time)?;
+            signal::save_all(dir, "", &analysis, spectra, &time)?;
         }
     }
     Ok(())
@@ -174,20 +176,20 @@ fn check_line_count(harmonics: u32, sidebands: u32) -> CliResult<()> {
 }
 
 /// Writes indicators.json and the CSV files into `dir`.
-fn write_outputs(dir: &Path, a: &Analysis, json: &str) -> CliResult<()> {
+fn write_outputs(dir: &Path, a: &Analysis, spectra: &Spectra, json: &str) -> CliResult<()> {
     write_atomic(&dir.join("indicators.json"), format!("{json}\n").as_bytes())?;
     let mut s = String::from("frequency_hz,order,amplitude\n");
-    for (f, v) in a.spectrum.frequency.iter().zip(&a.spectrum.amplitude) {
+    for (f, v) in spectra.spectrum.frequency.iter().zip(&spectra.spectrum.amplitude) {
         s.push_str(&format!("{f},{},{v:e}\n", f / a.shaft_hz));
     }
     write_atomic(&dir.join("spectrum.csv"), s.as_bytes())?;
     let mut s = String::from("order,frequency_hz,amplitude\n");
-    for (o, v) in a.order_spectrum.frequency.iter().zip(&a.order_spectrum.amplitude) {
+    for (o, v) in spectra.order_spectrum.frequency.iter().zip(&spectra.order_spectrum.amplitude) {
         s.push_str(&format!("{o},{},{v:e}\n", o * a.shaft_hz));
     }
     write_atomic(&dir.join("order_spectrum.csv"), s.as_bytes())?;
     let mut s = String::from("frequency_hz,psd_per_hz\n");
-    for (f, v) in a.psd.frequency.iter().zip(&a.psd.density) {
+    for (f, v) in spectra.psd.frequency.iter().zip(&spectra.psd.density) {
         s.push_str(&format!("{f},{v:e}\n"));
     }
     write_atomic(&dir.join("psd.csv"), s.as_bytes())?;
@@ -264,9 +266,9 @@ pub struct LineReport {
 }
 
 impl AnalysisReport {
-    /// The report of an analysis of `column` in `file`.
-    pub fn new(a: &Analysis, file: &str, column: &str) -> AnalysisReport {
-        let lines = a
+    /// The report of an analysis of `column` in `file` and its spectra.
+    pub fn new(a: &Analysis, spectra: &Spectra, file: &str, column: &str) -> AnalysisReport {
+        let lines = spectra
             .lines
             .iter()
             .map(|l| LineReport {
@@ -283,13 +285,13 @@ impl AnalysisReport {
         AnalysisReport {
             file: file.into(),
             column: column.into(),
-            samples: a.spectrum.samples,
+            samples: spectra.spectrum.samples,
             sample_rate_hz: a.sample_rate_hz,
             shaft_hz: a.shaft_hz,
             mesh_frequency_hz: a.mesh_hz,
             revolutions: a.tsa.revolutions,
             samples_per_revolution: a.tsa.samples_per_rev(),
-            window: a.spectrum.window,
+            window: spectra.spectrum.window,
             indicators: a.indicators,
             signal: a.statistics,
             lines,

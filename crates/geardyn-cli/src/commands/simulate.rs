@@ -149,7 +149,7 @@ fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
         }
         Ok(())
     };
-    let run: Run = simulate_observed(p, observe).map_err(|e| match e {
+    let mut run: Run = simulate_observed(p, observe).map_err(|e| match e {
         RunError::Case(e) => CliError::from(e),
         RunError::Observer(e) => e,
     })?;
@@ -167,7 +167,7 @@ fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
     write_atomic(&args.out.join("summary.json"), format!("{json}\n").as_bytes())?;
     if args.plot {
         response_plot(&p.case, p, &plot, &args.out)?;
-        analysis_plots(&run.analysis, &natural_frequencies(p), &args.out)?;
+        analysis_plots(&mut run.analysis, &natural_frequencies(p), &args.out)?;
     }
     Ok(run.summary)
 }
@@ -185,11 +185,13 @@ fn write_sensor(sensor: &geardyn_case::SensorRun, dir: &Path) -> CliResult<()> {
 
 /// DIR/spectrum.{png,svg} (mesh harmonics and sidebands marked) and DIR/tsa.{png,svg} (the
 /// faulty tooth marked) of the run's analysis, when there is one.
-fn analysis_plots(run: &geardyn_case::RunAnalysis, natural_hz: &[f64], dir: &Path) -> CliResult<()> {
+fn analysis_plots(run: &mut geardyn_case::RunAnalysis, natural_hz: &[f64], dir: &Path) -> CliResult<()> {
+    run.compute_spectra()?;
     let Some(a) = &run.analysis else { return Ok(()) };
+    let spectra = a.computed_spectra().map_err(|source| CliError::model("the spectra", source))?;
     let name = "dte_m";
     for (stem, figure) in [
-        ("spectrum", crate::plot::signal::spectrum_figure(a, name, natural_hz)),
+        ("spectrum", crate::plot::signal::spectrum_figure(a, spectra, name, natural_hz)),
         ("tsa", crate::plot::signal::tsa_figure(a, name)),
     ] {
         for ext in ["png", "svg"] {

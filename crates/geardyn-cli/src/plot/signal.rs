@@ -8,6 +8,7 @@
 
 use std::path::{Path, PathBuf};
 
+use geardyn::signal::analysis::Spectra;
 use geardyn::signal::{Analysis, LineKind};
 
 use crate::error::CliResult;
@@ -30,11 +31,12 @@ pub fn save_all(
     dir: &Path,
     prefix: &str,
     analysis: &Analysis,
+    spectra: &Spectra,
     trace: &SignalTrace,
 ) -> CliResult<Vec<PathBuf>> {
     let figures = [
         ("signal", time_figure(trace, analysis.shaft_hz)),
-        ("spectrum", spectrum_figure(analysis, trace.name, &[])),
+        ("spectrum", spectrum_figure(analysis, spectra, trace.name, &[])),
         ("tsa", tsa_figure(analysis, trace.name)),
     ];
     let mut paths = Vec::new();
@@ -112,13 +114,13 @@ pub fn time_figure(trace: &SignalTrace, shaft_hz: f64) -> Figure {
 /// the first mesh harmonic with its pinion (and gear) sidebands marked.
 /// `natural_hz`: natural frequencies of the model, marked on the linear spectrum (those within
 /// its range).
-pub fn spectrum_figure(a: &Analysis, name: &str, natural_hz: &[f64]) -> Figure {
+pub fn spectrum_figure(a: &Analysis, s: &Spectra, name: &str, natural_hz: &[f64]) -> Figure {
     let harmonics =
-        a.lines.iter().filter(|l| l.kind == LineKind::MeshHarmonic).map(|l| l.harmonic).max().unwrap_or(1);
-    let f_max = ((harmonics as f64 + 0.5) * a.mesh_hz).min(*a.spectrum.frequency.last().unwrap_or(&1.0));
-    let (scale, unit) = engineering_scale(max_abs(&a.spectrum.amplitude));
+        s.lines.iter().filter(|l| l.kind == LineKind::MeshHarmonic).map(|l| l.harmonic).max().unwrap_or(1);
+    let f_max = ((harmonics as f64 + 0.5) * a.mesh_hz).min(*s.spectrum.frequency.last().unwrap_or(&1.0));
+    let (scale, unit) = engineering_scale(max_abs(&s.spectrum.amplitude));
     let mesh_markers = |unit_per_order: f64| -> Vec<Marker> {
-        a.lines
+        s.lines
             .iter()
             .filter(|l| l.kind == LineKind::MeshHarmonic)
             .map(|l| Marker { x: l.order * unit_per_order, label: format!("{}f_m", l.harmonic), color: 1 })
@@ -128,9 +130,9 @@ pub fn spectrum_figure(a: &Analysis, name: &str, natural_hz: &[f64]) -> Figure {
         x_label: "frequency (Hz)".into(),
         y_label: format!("amplitude{unit}"),
         series: vec![series(
-            &format!("{} window", a.spectrum.window.name()),
-            a.spectrum.frequency.clone(),
-            a.spectrum.amplitude.iter().map(|v| v * scale).collect(),
+            &format!("{} window", s.spectrum.window.name()),
+            s.spectrum.frequency.clone(),
+            s.spectrum.amplitude.iter().map(|v| v * scale).collect(),
             0,
         )],
         markers: mesh_markers(a.shaft_hz)
@@ -146,20 +148,20 @@ pub fn spectrum_figure(a: &Analysis, name: &str, natural_hz: &[f64]) -> Figure {
     };
     let z1 = a.mesh_hz / a.shaft_hz;
     let reference =
-        a.lines.iter().find(|l| l.kind == LineKind::MeshHarmonic).map(|l| l.amplitude).unwrap_or(1.0);
-    let db: Vec<f64> = a.order_spectrum.amplitude.iter().map(|v| decibel(*v, reference)).collect();
+        s.lines.iter().find(|l| l.kind == LineKind::MeshHarmonic).map(|l| l.amplitude).unwrap_or(1.0);
+    let db: Vec<f64> = s.order_spectrum.amplitude.iter().map(|v| decibel(*v, reference)).collect();
     let orders = Panel {
         x_label: "pinion order (cycles per revolution), order-tracked".into(),
         y_label: "dB re first mesh harmonic".into(),
-        series: vec![series("", a.order_spectrum.frequency.clone(), db.clone(), 0)],
+        series: vec![series("", s.order_spectrum.frequency.clone(), db.clone(), 0)],
         markers: mesh_markers(1.0),
         x_range: Some((0.0, (harmonics as f64 + 0.5) * z1)),
         y_range: Some((-120.0, 10.0)),
         ..Panel::default()
     };
     let reach =
-        a.lines.iter().filter(|l| l.harmonic == 1).map(|l| (l.order - z1).abs()).fold(1.0, f64::max) + 1.0;
-    let sidebands = a
+        s.lines.iter().filter(|l| l.harmonic == 1).map(|l| (l.order - z1).abs()).fold(1.0, f64::max) + 1.0;
+    let sidebands = s
         .lines
         .iter()
         .filter(|l| l.harmonic == 1 && l.kind != LineKind::MeshHarmonic)
@@ -173,7 +175,7 @@ pub fn spectrum_figure(a: &Analysis, name: &str, natural_hz: &[f64]) -> Figure {
         x_label: "pinion order around the mesh order z₁ (green: pinion sidebands ±j, purple: gear sidebands)"
             .into(),
         y_label: "dB re first mesh harmonic".into(),
-        series: vec![series("", a.order_spectrum.frequency.clone(), db, 0)],
+        series: vec![series("", s.order_spectrum.frequency.clone(), db, 0)],
         markers: sidebands,
         x_range: Some((z1 - reach, z1 + reach)),
         y_range: Some((-120.0, 10.0)),

@@ -9,6 +9,11 @@
 //! 4. mesh harmonics and sidebands read from the order spectrum ([`locate_lines`]);
 //! 5. TSA over the R revolutions, its regular, residual and difference signals ([`decompose`]);
 //! 6. the indicators ([`Indicators`]).
+//!
+//! Steps 2–4 (the [`Spectra`]) are what plots and `geardyn analyze`'s CSV files show; the TSA and
+//! the indicators do not use them. [`AnalysisOptions::spectra`] = false leaves them out: on a long
+//! record they are most of the chain's cost (two FFTs of the whole record, one of them often of a
+//! length with large prime factors), and [`spectra_of`] computes them later, bit for bit the same.
 
 use std::f64::consts::PI;
 
@@ -89,6 +94,9 @@ pub struct AnalysisOptions {
     /// `None`, as is NA4 when the residual is below the floor. 0 reports every moment of a
     /// signal with non-zero variance.
     pub difference_floor: f64,
+    /// Compute the [`Spectra`] (steps 2–4). Default true; false leaves [`Analysis::spectra`]
+    /// `None` (a `simulate` run's indicators, whose spectra only its plots need).
+    pub spectra: bool,
 }
 
 /// Default [`AnalysisOptions::difference_floor`]: 1e-3 (−60 dB) of the TSA's AC RMS.
@@ -116,8 +124,22 @@ impl Default for AnalysisOptions {
             samples_per_rev: None,
             welch: None,
             difference_floor: DIFFERENCE_FLOOR,
+            spectra: true,
         }
     }
+}
+
+/// The spectra of an analysed record (steps 2–4 of the module documentation).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spectra {
+    /// Amplitude spectrum of x − x̄ in Hz.
+    pub spectrum: Spectrum,
+    /// Welch PSD of x, per Hz.
+    pub psd: Psd,
+    /// Amplitude spectrum of the angle-domain signal over R whole revolutions, in pinion orders.
+    pub order_spectrum: Spectrum,
+    /// Mesh harmonics and sidebands read from `order_spectrum` (frequencies in orders).
+    pub lines: Vec<SpectralLine>,
 }
 
 /// Everything [`analyze`] finds.
@@ -131,14 +153,8 @@ pub struct Analysis {
     pub mesh_hz: f64,
     /// Statistics of the raw signal.
     pub statistics: SignalStatistics,
-    /// Amplitude spectrum of x − x̄ in Hz.
-    pub spectrum: Spectrum,
-    /// Welch PSD of x, per Hz.
-    pub psd: Psd,
-    /// Amplitude spectrum of the angle-domain signal over R whole revolutions, in pinion orders.
-    pub order_spectrum: Spectrum,
-    /// Mesh harmonics and sidebands read from `order_spectrum` (frequencies in orders).
-    pub lines: Vec<SpectralLine>,
+    /// The spectra; None when [`AnalysisOptions::spectra`] is false.
+    pub spectra: Option<Spectra>,
     /// The time-synchronous average.
     pub tsa: Tsa,
     /// Its regular, residual and difference signals.
@@ -158,6 +174,12 @@ pub struct Analysis {
 }
 
 impl Analysis {
+    /// The spectra, or [`Error::SpectraNotComputed`] when [`AnalysisOptions::spectra`] left them
+    /// out.
+    pub fn computed_spectra(&self) -> Result<&Spectra> {
+        self.spectra.as_ref().ok_or(Error::SpectraNotComputed)
+    }
+
     /// Recomputes the indicators with another numerical floor (e.g. raised to a measured
     /// resampling error, [`super::tracking::ResamplingCheck`]).
     pub fn set_difference_floor(&mut self, floor: f64) {
@@ -221,16 +243,11 @@ pub fn analyze_with(
             (&resampled, shaft_hz)
         }
     };
-    let samples_per_rev = angle_signal.samples_per_rev;
     let tsa = time_synchronous_average(angle_signal, 1)?;
-    let spectrum = amplitude_spectrum(planner, &remove_mean(x), fs, options.window)?;
-    let psd = welch_psd(planner, x, fs, &options.welch.unwrap_or_else(|| default_welch(x.len())))?;
-    let whole = &angle_signal.values[..tsa.revolutions * samples_per_rev];
-    let order_spectrum =
-        amplitude_spectrum(planner, &remove_mean(whole), samples_per_rev as f64, options.window)?;
-    let expected = expected_lines(input.pinion_teeth, input.gear_teeth, options.harmonics, options.sidebands);
-    let lines = locate_lines(&order_spectrum, 1.0, &expected);
-
+    let spectra = match options.spectra {
+        true => Some(spectra_of(planner, input, angle_signal, tsa.revolutions, options)?),
+        false => None,
+    };
     let orders = RegularOrders {
         pinion_teeth: input.pinion_teeth,
         shaft_orders: options.shaft_orders,
@@ -246,10 +263,7 @@ pub fn analyze_with(
         shaft_hz,
         mesh_hz: shaft_hz * input.pinion_teeth as f64,
         statistics: SignalStatistics::of(x),
-        spectrum,
-        psd,
-        order_spectrum,
-        lines,
+        spectra,
         tsa,
         indicators,
         faulty_tooth_angle_rad: input.faulty_tooth_angle_rad.map(|a| a.rem_euclid(2.0 * PI)),
@@ -259,6 +273,32 @@ pub fn analyze_with(
         decomposition,
         orders,
     })
+}
+
+/// The spectra (steps 2–4 of the module documentation) of `input`'s time record and of its
+/// angle-domain copy `angle` over its first `revolutions` whole revolutions (the TSA's), with
+/// `options`' window, Welch settings, harmonics and sidebands: what [`analyze_with`] computes
+/// when [`AnalysisOptions::spectra`] is true, bit for bit.
+pub fn spectra_of(
+    planner: &mut FftPlanner,
+    input: &SignalInput,
+    angle: &AngleSignal,
+    revolutions: usize,
+    options: &AnalysisOptions,
+) -> Result<Spectra> {
+    let (x, fs) = (input.values, input.sample_rate_hz);
+    let n = angle.samples_per_rev;
+    let whole = angle.values.get(..revolutions * n).ok_or(Error::SignalTooShort {
+        samples: angle.values.len(),
+        needed: revolutions * n,
+        what: "the order spectrum",
+    })?;
+    let spectrum = amplitude_spectrum(planner, &remove_mean(x), fs, options.window)?;
+    let psd = welch_psd(planner, x, fs, &options.welch.unwrap_or_else(|| default_welch(x.len())))?;
+    let order_spectrum = amplitude_spectrum(planner, &remove_mean(whole), n as f64, options.window)?;
+    let expected = expected_lines(input.pinion_teeth, input.gear_teeth, options.harmonics, options.sidebands);
+    let lines = locate_lines(&order_spectrum, 1.0, &expected);
+    Ok(Spectra { spectrum, psd, order_spectrum, lines })
 }
 
 /// Resamples a time record to the angle grid of `options` (4-point Lagrange, [`resample_to_angle`]).

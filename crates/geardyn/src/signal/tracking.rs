@@ -104,6 +104,7 @@ pub struct HermiteResampler {
     first: i64,
     next: i64,
     output: Output,
+    companion: Option<Companion>,
     problem: Option<Error>,
 }
 
@@ -112,10 +113,54 @@ pub struct HermiteResampler {
 enum Output {
     /// Kept, in grid order.
     Signal(Vec<f64>),
-    /// Folded into a TSA: each whole revolution (counted from the first grid sample, as
-    /// [`super::tsa::time_synchronous_average`] does) is added to `sums`; `block` holds the
-    /// revolution in progress.
-    Folded { sums: Vec<f64>, block: Vec<f64>, revolutions: usize },
+    /// Folded into a TSA.
+    Folded(Fold),
+}
+
+/// A TSA folded while the samples arrive: each whole revolution (counted from the first grid
+/// sample, as [`super::tsa::time_synchronous_average`] does) is added to `sums`; `block` holds
+/// the revolution in progress.
+#[derive(Debug, Clone)]
+struct Fold {
+    sums: Vec<f64>,
+    block: Vec<f64>,
+    revolutions: usize,
+}
+
+impl Fold {
+    fn new(samples_per_rev: usize) -> Fold {
+        Fold { sums: vec![0.0; samples_per_rev], block: Vec::with_capacity(samples_per_rev), revolutions: 0 }
+    }
+
+    /// Adds the angle-domain sample of grid index `index`.
+    fn store(&mut self, v: f64, index: i64) {
+        let n = self.sums.len();
+        self.block.push(v);
+        if self.block.len() == n {
+            // block[j] has grid index index − (n − 1) + j; the TSA index is that mod n.
+            let start = (index - (n as i64 - 1)).rem_euclid(n as i64) as usize;
+            for (j, b) in self.block.iter().enumerate() {
+                self.sums[(start + j) % n] += b;
+            }
+            self.block.clear();
+            self.revolutions += 1;
+        }
+    }
+
+    /// The average of the whole revolutions folded (None before the first).
+    fn tsa(self) -> Option<Tsa> {
+        let r = self.revolutions;
+        (r > 0).then(|| Tsa { values: self.sums.iter().map(|s| s / r as f64).collect(), revolutions: r })
+    }
+}
+
+/// A second signal on the same samples (a measured record's noise-free copy), resampled with
+/// the τ solved for the first one and folded into a TSA ([`HermiteResampler::with_companion`]).
+#[derive(Debug, Clone)]
+struct Companion {
+    /// Value and rate of the previous sample.
+    previous: (f64, f64),
+    fold: Fold,
 }
 
 impl HermiteResampler {
@@ -140,6 +185,7 @@ impl HermiteResampler {
             first: 0,
             next: 0,
             output: Output::Signal(Vec::with_capacity(expected_samples + samples_per_rev / 8)),
+            companion: None,
             problem: None,
         })
     }
@@ -149,37 +195,43 @@ impl HermiteResampler {
     /// [`HermiteResampler::finish_tsa`].
     pub fn folding(samples_per_rev: usize, sample_rate_hz: f64) -> Result<Self> {
         let mut r = HermiteResampler::new(samples_per_rev, sample_rate_hz, 0)?;
-        r.output = Output::Folded {
-            sums: vec![0.0; samples_per_rev],
-            block: Vec::with_capacity(samples_per_rev),
-            revolutions: 0,
-        };
+        r.output = Output::Folded(Fold::new(samples_per_rev));
         Ok(r)
+    }
+
+    /// Also folds a companion signal into a TSA: a second value and rate given with each
+    /// sample ([`HermiteResampler::push_with_companion`]; [`HermiteResampler::push`] takes the
+    /// sample's own), interpolated at the same τ. For a measured record and its noise-free copy
+    /// (same θ1, ω1): the companion's TSA is bit for bit that of a [`HermiteResampler::folding`]
+    /// resampler fed the copy, without solving the angle inversion a second time.
+    pub fn with_companion(mut self) -> Self {
+        self.companion = Some(Companion { previous: (0.0, 0.0), fold: Fold::new(self.samples_per_rev) });
+        self
+    }
+
+    /// Stops folding the companion (its TSA is then not needed).
+    pub fn drop_companion(&mut self) {
+        self.companion = None;
     }
 
     /// Stores the angle-domain sample of grid index `self.next`.
     fn store(&mut self, v: f64) {
-        let n = self.samples_per_rev;
         match &mut self.output {
             Output::Signal(values) => values.push(v),
-            Output::Folded { sums, block, revolutions } => {
-                block.push(v);
-                if block.len() == n {
-                    // block[j] has grid index next − (n − 1) + j; the TSA index is that mod n.
-                    let start = (self.next - (n as i64 - 1)).rem_euclid(n as i64) as usize;
-                    for (j, b) in block.iter().enumerate() {
-                        sums[(start + j) % n] += b;
-                    }
-                    block.clear();
-                    *revolutions += 1;
-                }
-            }
+            Output::Folded(fold) => fold.store(v, self.next),
         }
     }
 
     /// Adds the next sample. A non-finite value or an angle that does not increase is kept as
-    /// the error [`HermiteResampler::finish`] returns; later samples are then ignored.
+    /// the error [`HermiteResampler::finish`] returns; later samples are then ignored. A
+    /// companion ([`HermiteResampler::with_companion`]) takes the sample's value and rate.
     pub fn push(&mut self, s: TrackedSample) {
+        self.push_with_companion(s, s.value, s.rate);
+    }
+
+    /// [`HermiteResampler::push`], with the companion's value and rate at this sample (ignored
+    /// without a companion).
+    pub fn push_with_companion(&mut self, s: TrackedSample, companion_value: f64, companion_rate: f64) {
         if self.problem.is_some() {
             return;
         }
@@ -190,13 +242,17 @@ impl HermiteResampler {
             self.problem = Some(Error::NonFiniteSample { signal: "tracked signal", index, value });
             return;
         }
+        let c = (companion_value, companion_rate);
         let Some(a) = self.previous else {
             self.first_theta = s.theta;
             // Grid points within 1e-9 of a step outside the record still count (round-off).
             self.first = (s.theta / self.step - 1e-9).ceil() as i64;
             self.next = self.first;
-            self.emit_at_start(&s);
+            self.emit_at_start(&s, c.0);
             self.previous = Some(s);
+            if let Some(companion) = &mut self.companion {
+                companion.previous = c;
+            }
             return;
         };
         if !(s.theta > a.theta) {
@@ -207,15 +263,26 @@ impl HermiteResampler {
             let phi = self.next as f64 * self.step;
             let t = solve_angle(&a, &s, self.h, phi);
             self.store(hermite(a.value, a.rate, s.value, s.rate, self.h, t));
+            if let Some(companion) = &mut self.companion {
+                let (value, rate) = companion.previous;
+                companion.fold.store(hermite(value, rate, c.0, c.1, self.h, t), self.next);
+            }
             self.next += 1;
         }
         self.previous = Some(s);
+        if let Some(companion) = &mut self.companion {
+            companion.previous = c;
+        }
     }
 
-    /// A grid point within round-off below the first sample takes the first sample's value.
-    fn emit_at_start(&mut self, s: &TrackedSample) {
+    /// A grid point within round-off below the first sample takes the first sample's value
+    /// (and the companion's).
+    fn emit_at_start(&mut self, s: &TrackedSample, companion_value: f64) {
         while (self.next as f64) * self.step <= s.theta {
             self.store(s.value);
+            if let Some(companion) = &mut self.companion {
+                companion.fold.store(companion_value, self.next);
+            }
             self.next += 1;
         }
     }
@@ -249,32 +316,41 @@ impl HermiteResampler {
     /// The angle-domain signal, or the first problem met while pushing. (Empty for a
     /// [`HermiteResampler::folding`] resampler.)
     pub fn finish(self) -> Result<AngleSignal> {
+        self.finish_with_companion().map(|(signal, _)| signal)
+    }
+
+    /// [`HermiteResampler::finish`] and the companion's TSA (None without a companion; an
+    /// error when no whole revolution was pushed).
+    pub fn finish_with_companion(self) -> Result<(AngleSignal, Option<Result<Tsa>>)> {
         self.check()?;
+        let too_few = self.too_few_revolutions();
+        let companion = self.companion.map(|c| c.fold.tsa().ok_or(too_few));
         let values = match self.output {
             Output::Signal(values) => values,
-            Output::Folded { .. } => Vec::new(),
+            Output::Folded(_) => Vec::new(),
         };
-        Ok(AngleSignal { samples_per_rev: self.samples_per_rev, first: self.first, values })
+        let signal = AngleSignal { samples_per_rev: self.samples_per_rev, first: self.first, values };
+        Ok((signal, companion))
+    }
+
+    /// The error of a record with no whole revolution.
+    fn too_few_revolutions(&self) -> Error {
+        let covered = self.mean_shaft_frequency() * (self.count.saturating_sub(1)) as f64 * self.h;
+        Error::TooFewRevolutions { revolutions: covered, samples: self.count, needed: 1 }
     }
 
     /// The TSA over the whole revolutions pushed (index 0 = pinion angle 0 mod 2π), the same
     /// as [`super::tsa::time_synchronous_average`] of [`HermiteResampler::finish`]'s signal.
     pub fn finish_tsa(self) -> Result<Tsa> {
         self.check()?;
-        let n = self.samples_per_rev;
-        let covered = self.mean_shaft_frequency() * (self.count.saturating_sub(1)) as f64 * self.h;
-        let (sums, revolutions) = match self.output {
-            Output::Folded { sums, revolutions, .. } => (sums, revolutions),
+        let too_few = self.too_few_revolutions();
+        match self.output {
+            Output::Folded(fold) => fold.tsa().ok_or(too_few),
             Output::Signal(values) => {
-                let signal = AngleSignal { samples_per_rev: n, first: self.first, values };
-                let tsa = super::tsa::time_synchronous_average(&signal, 1)?;
-                return Ok(tsa);
+                let signal = AngleSignal { samples_per_rev: self.samples_per_rev, first: self.first, values };
+                super::tsa::time_synchronous_average(&signal, 1)
             }
-        };
-        if revolutions == 0 {
-            return Err(Error::TooFewRevolutions { revolutions: covered, samples: self.count, needed: 1 });
         }
-        Ok(Tsa { values: sums.iter().map(|s| s / revolutions as f64).collect(), revolutions })
     }
 }
 
@@ -455,6 +531,47 @@ mod tests {
         assert!(e_own > 0.0);
         assert_eq!(e_own.to_bits(), e_shared.to_bits(), "{e_own} {e_shared}");
         assert!(sharing.finish(&mut planner, &orders).is_err(), "a sharing check needs the record's TSA");
+    }
+
+    #[test]
+    fn the_companion_tsa_is_the_folded_tsa_of_the_companion() {
+        // A measured record (signal + pseudo-noise) carrying its noise-free copy: the
+        // companion's TSA is bit for bit a folding resampler's fed the copy, and the record's
+        // own output is unchanged by carrying it.
+        let fs = 3000.0;
+        let theta = |t: f64| 0.4 + 2.0 * PI * 10.0 * t + 0.03 * (20.0 * t).sin();
+        let omega = |t: f64| 2.0 * PI * 10.0 + 0.6 * (20.0 * t).cos();
+        let x = |t: f64| (4.0 * theta(t)).sin() + 0.1 * (9.0 * theta(t)).cos();
+        let dx = |t: f64| omega(t) * (4.0 * (4.0 * theta(t)).cos() - 0.9 * (9.0 * theta(t)).sin());
+        let mut carrying = HermiteResampler::new(60, fs, 0).unwrap().with_companion();
+        let mut alone = HermiteResampler::new(60, fs, 0).unwrap();
+        let mut clean = HermiteResampler::folding(60, fs).unwrap();
+        for i in 0..1250 {
+            let t = i as f64 / fs;
+            let noise = 0.05 * ((i * 7919 % 1000) as f64 / 500.0 - 1.0);
+            let s = TrackedSample { theta: theta(t), omega: omega(t), value: x(t), rate: dx(t) };
+            let measured = TrackedSample { value: x(t) + noise, ..s };
+            carrying.push_with_companion(measured, s.value, s.rate);
+            alone.push(measured);
+            clean.push(s);
+        }
+        let expected = clean.finish_tsa().unwrap();
+        let (signal, companion) = carrying.finish_with_companion().unwrap();
+        let companion = companion.expect("a companion").unwrap();
+        assert_eq!(companion.revolutions, 4);
+        assert_eq!(companion.revolutions, expected.revolutions);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&companion.values), bits(&expected.values));
+        assert_eq!(bits(&signal.values), bits(&alone.finish().unwrap().values));
+        // Fewer than one revolution: the companion's TSA is an error, the signal is there.
+        let mut short = HermiteResampler::new(60, fs, 0).unwrap().with_companion();
+        for i in 0..100 {
+            let t = i as f64 / fs;
+            short.push(TrackedSample { theta: theta(t), omega: omega(t), value: x(t), rate: dx(t) });
+        }
+        let (signal, companion) = short.finish_with_companion().unwrap();
+        assert!(!signal.values.is_empty());
+        assert!(matches!(companion, Some(Err(Error::TooFewRevolutions { .. }))));
     }
 
     #[test]
