@@ -12,7 +12,10 @@
 //!   H00 = 2τ³ − 3τ² + 1, H10 = τ³ − 2τ² + τ, H01 = −2τ³ + 3τ², H11 = τ³ − τ².
 //!
 //! For each grid angle φ_j = j·2π/N_rev in the interval, τ_j solves θ(τ) = φ_j (Newton from the
-//! linear guess, kept inside the bracket [0, 1]) and the output is x(τ_j).
+//! linear guess, kept inside the bracket [0, 1], on the angle travelled since the interval's
+//! start, `AngleStep`) and the output is x(τ_j). A second signal on the same samples (a
+//! measured record's noise-free copy) can ride along at the same τ_j
+//! ([`HermiteResampler::with_companion`]).
 //!
 //! Accuracy. Where the signal is smooth the error is at most h⁴ max|x⁗|/384 (Burden & Faires,
 //! Thm 3.9): for a sinusoid of normalised frequency ν = f/fs, (2πν)⁴/384 of its amplitude —
@@ -52,43 +55,67 @@ fn hermite_basis(t: f64) -> [f64; 4] {
     [2.0 * t3 - 3.0 * t2 + 1.0, t3 - 2.0 * t2 + t, -2.0 * t3 + 3.0 * t2, t3 - t2]
 }
 
-/// d/dτ of [`hermite_basis`].
-fn hermite_basis_derivative(t: f64) -> [f64; 4] {
-    let t2 = t * t;
-    [6.0 * t2 - 6.0 * t, 3.0 * t2 - 4.0 * t + 1.0, -6.0 * t2 + 6.0 * t, 3.0 * t2 - 2.0 * t]
-}
-
 /// The Hermite interpolant of (a, rate_a) and (b, rate_b) over a step h, at τ.
 fn hermite(a: f64, rate_a: f64, b: f64, rate_b: f64, h: f64, t: f64) -> f64 {
     let w = hermite_basis(t);
     w[0] * a + w[1] * h * rate_a + w[2] * b + w[3] * h * rate_b
 }
 
-/// τ ∈ [0, 1] where the Hermite interpolant of θ between `a` and `b` equals φ: Newton from the
-/// linear guess, with bisection of the bracket whenever a step would leave it.
-fn solve_angle(a: &TrackedSample, b: &TrackedSample, h: f64, phi: f64) -> f64 {
-    let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
-    let mut t = ((phi - a.theta) / (b.theta - a.theta)).clamp(0.0, 1.0);
-    for _ in 0..20 {
-        let f = hermite(a.theta, a.omega, b.theta, b.omega, h, t) - phi;
-        if f == 0.0 {
-            return t;
-        }
-        if f < 0.0 {
-            lo = t;
-        } else {
-            hi = t;
-        }
-        let w = hermite_basis_derivative(t);
-        let df = w[0] * a.theta + w[1] * h * a.omega + w[2] * b.theta + w[3] * h * b.omega;
-        let newton = t - f / df;
-        let next = if df > 0.0 && newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
-        if (next - t).abs() <= 1e-15 {
-            return next;
-        }
-        t = next;
+/// The Hermite interpolant of θ on one sample interval (module documentation) as the angle
+/// travelled since the interval's start, in powers of τ:
+///
+///   u(τ) = θ(τ) − θ_a = c1 τ + c2 τ² + c3 τ³,
+///   c1 = h ω_a,  c2 = 3Δθ − 2h ω_a − h ω_b,  c3 = h ω_a + h ω_b − 2Δθ,  Δθ = θ_b − θ_a (rad).
+///
+/// Why u and not θ: an evaluation of θ(τ) rounds at ε|θ|, which grows with the revolutions
+/// (6e-11 of a 1 MHz step after 6 revolutions), and the Newton iteration then wanders at that
+/// level; u rounds at ε Δθ, and φ − θ_a is exact for a grid angle φ in the interval (Sterbenz).
+#[derive(Debug, Clone, Copy)]
+struct AngleStep {
+    theta_a: f64,
+    delta: f64,
+    c: [f64; 3],
+}
+
+impl AngleStep {
+    fn new(a: &TrackedSample, b: &TrackedSample, h: f64) -> AngleStep {
+        let delta = b.theta - a.theta;
+        let (wa, wb) = (h * a.omega, h * b.omega);
+        AngleStep { theta_a: a.theta, delta, c: [wa, 3.0 * delta - 2.0 * wa - wb, wa + wb - 2.0 * delta] }
     }
-    t
+
+    /// τ ∈ [0, 1] where θ(τ) = φ: Newton from the linear guess, with bisection of the bracket
+    /// whenever a step would leave it. Newton's next error is about K s², s the step and
+    /// K = |u″|/(2u′), so a step s ≤ 1e-8 with K s² ≤ 1e-17 is taken as converged without
+    /// another evaluation (two evaluations for most grid points).
+    fn solve(&self, phi: f64) -> f64 {
+        let [c1, c2, c3] = self.c;
+        let v = phi - self.theta_a;
+        let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+        let mut t = (v / self.delta).clamp(0.0, 1.0);
+        for _ in 0..40 {
+            let g = ((c3 * t + c2) * t + c1) * t - v;
+            if g == 0.0 {
+                return t;
+            }
+            if g < 0.0 {
+                lo = t;
+            } else {
+                hi = t;
+            }
+            let dg = (3.0 * c3 * t + 2.0 * c2) * t + c1;
+            let newton = t - g / dg;
+            let is_newton = dg > 0.0 && newton > lo && newton < hi;
+            let next = if is_newton { newton } else { 0.5 * (lo + hi) };
+            let step = (next - t).abs();
+            let curvature = (6.0 * c3 * t + 2.0 * c2).abs() / (2.0 * dg);
+            if step <= 1e-15 || (is_newton && step <= 1e-8 && curvature * step * step <= 1e-17) {
+                return next;
+            }
+            t = next;
+        }
+        t
+    }
 }
 
 /// Streaming resampler to a uniform pinion angle by cubic Hermite interpolation (module
@@ -259,9 +286,9 @@ impl HermiteResampler {
             self.problem = Some(Error::AngleNotIncreasing { index, previous: a.theta, value: s.theta });
             return;
         }
+        let angle = AngleStep::new(&a, &s, self.h);
         while (self.next as f64) * self.step <= s.theta + 1e-9 * self.step {
-            let phi = self.next as f64 * self.step;
-            let t = solve_angle(&a, &s, self.h, phi);
+            let t = angle.solve(self.next as f64 * self.step);
             self.store(hermite(a.value, a.rate, s.value, s.rate, self.h, t));
             if let Some(companion) = &mut self.companion {
                 let (value, rate) = companion.previous;
@@ -494,10 +521,35 @@ mod tests {
     fn angle_inversion_lands_on_the_angle() {
         let a = TrackedSample { theta: 1.0, omega: 100.0, value: 0.0, rate: 0.0 };
         let b = TrackedSample { theta: 1.0 + 1e-3 * 130.0, omega: 160.0, value: 0.0, rate: 0.0 };
+        let step = AngleStep::new(&a, &b, 1e-3);
         for phi in [1.0, 1.03, 1.1, 1.13] {
-            let t = solve_angle(&a, &b, 1e-3, phi);
+            let t = step.solve(phi);
             let back = hermite(a.theta, a.omega, b.theta, b.omega, 1e-3, t);
             assert!((back - phi).abs() < 1e-13, "φ = {phi}: {back}");
+        }
+    }
+
+    #[test]
+    fn angle_inversion_is_exact_to_the_step_after_many_revolutions() {
+        // 1 µs steps 1000 revolutions on (θ ≈ 6283 rad): the angle travelled u(τ) meets φ − θ_a
+        // within a few ε of the step Δθ, where θ itself rounds at ε θ = 1.4e-12 rad (1e-8 of
+        // the step). Also a speed that changes tenfold within the step (the bracket holds).
+        let h = 1e-6;
+        for (omega_a, omega_b) in [(125.66, 125.67), (20.0, 200.0), (200.0, 20.0)] {
+            let theta_a = 2.0 * PI * 1000.0 + 0.123;
+            let delta = 0.5 * h * (omega_a + omega_b);
+            let a = TrackedSample { theta: theta_a, omega: omega_a, value: 0.0, rate: 0.0 };
+            let b = TrackedSample { theta: theta_a + delta, omega: omega_b, value: 0.0, rate: 0.0 };
+            let delta = b.theta - a.theta;
+            let step = AngleStep::new(&a, &b, h);
+            for fraction in [0.0, 1e-9, 0.25, 0.5, 0.77, 1.0 - 1e-9, 1.0] {
+                let phi = a.theta + fraction * delta;
+                let t = step.solve(phi);
+                assert!((0.0..=1.0).contains(&t));
+                let u = hermite(0.0, omega_a, delta, omega_b, h, t);
+                let error = (u - (phi - a.theta)).abs() / delta;
+                assert!(error < 4.0 * f64::EPSILON, "ω {omega_a}→{omega_b}, {fraction}: {error:e}");
+            }
         }
     }
 
