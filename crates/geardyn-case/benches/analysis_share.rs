@@ -34,7 +34,7 @@ fn fastest(variants: &[Prepared], runs: usize) -> Vec<f64> {
 
 fn main() {
     // `cargo bench` passes `--bench`; a number among the arguments is N.
-    let runs = std::env::args().skip(1).find_map(|a| a.parse().ok()).unwrap_or(20);
+    let runs = std::env::args().skip(1).find_map(|a| a.parse::<usize>().ok()).unwrap_or(20).max(1);
     let cases: [(&str, &str, &[&str]); 2] = [
         ("paper.toml written at 1 MHz", "paper.toml", &["simulation.sample_rate_hz=1000000"]),
         (

@@ -58,7 +58,7 @@ fn analysis_at_1_mhz(c: &mut Criterion) {
     let cases = [
         ("integration only (analysis.enabled = false)", case(&["analysis.enabled=false"])),
         ("integration + analysis of dte", case(&[])),
-        // With noise the record is not the noise-free signal: three resamplers, not two.
+        // With noise the record carries its noise-free copy for the check (and the noise is drawn).
         ("integration + analysis of dte with sensor noise", case(&["analysis.sensor_noise_rms_m=1e-8"])),
     ];
     let mut group = c.benchmark_group("paper.toml written at 1 MHz");

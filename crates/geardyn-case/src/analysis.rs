@@ -141,7 +141,7 @@ impl RunAnalysis {
     /// indicators (at 1 MHz, more than the integration). Bit for bit what the whole chain gives.
     /// Nothing to do when the analysis did not run or the spectra are there.
     pub fn compute_spectra(&mut self) -> CaseResult<()> {
-        let (Some(a), Some(record)) = (&mut self.analysis, self.record.take()) else { return Ok(()) };
+        let (Some(a), Some(record)) = (&mut self.analysis, &self.record) else { return Ok(()) };
         let input = SignalInput {
             values: &record.values,
             sample_rate_hz: self.summary.sample_rate_hz,
@@ -155,6 +155,7 @@ impl RunAnalysis {
         });
         a.spectra =
             Some(spectra.map_err(|source| CaseError::Model { context: "the spectra".into(), source })?);
+        self.record = None;
         Ok(())
     }
 }

@@ -28,8 +28,9 @@ use crate::summary::{
 pub struct Run {
     /// `summary.json`.
     pub summary: Summary,
-    /// The analysis of the record (spectra, TSA, indicators) for plots; its settings and
-    /// diagnostics are in `summary.analysis`.
+    /// The analysis of the record (TSA, indicators; the spectra after
+    /// [`RunAnalysis::compute_spectra`]) for plots; its settings and diagnostics are in
+    /// `summary.analysis`.
     pub analysis: RunAnalysis,
     /// What the `[sensor]` recorded (None without one): `sensor.csv` of `simulate`.
     pub sensor: Option<SensorRun>,

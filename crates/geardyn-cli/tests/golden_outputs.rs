@@ -15,7 +15,7 @@
 //! tracking's angle inversion solved in the angle travelled since the sample (not the absolute
 //! angle, whose rounding grows with the revolutions). Only the analysis moved: the indicators
 //! and `analysis` levels by at most 7e-11 relative, the healthy meshes' `sideband_level` (a
-//! near-zero line, 1e-7 of the mesh line, made of resampling error) by at most 8e-8; no
+//! near-zero line, 1e-7 of the mesh line, made of resampling error) by at most 8.2e-8; no
 //! integration output (DTE, forces, dynamic factor, solver counts) changed by a bit.
 //!
 //! Regenerate (only when an issue changes the physics on purpose, and say so in the commit):

@@ -284,7 +284,8 @@ pub enum Error {
 
     /// An analysis made without its spectra was asked for them.
     #[error(
-        "the spectra were left out of this analysis (AnalysisOptions::spectra = false): analyse          with spectra = true or compute them with signal::analysis::spectra_of"
+        "the spectra were left out of this analysis (AnalysisOptions::spectra = false): analyse with \
+         spectra = true, or compute them with signal::analysis::spectra_of from the tracked signal"
     )]
     SpectraNotComputed,
 

@@ -13,7 +13,10 @@
 //! Steps 2–4 (the [`Spectra`]) are what plots and `geardyn analyze`'s CSV files show; the TSA and
 //! the indicators do not use them. [`AnalysisOptions::spectra`] = false leaves them out: on a long
 //! record they are most of the chain's cost (two FFTs of the whole record, one of them often of a
-//! length with large prime factors), and [`spectra_of`] computes them later, bit for bit the same.
+//! length with large prime factors). [`spectra_of`] computes them later, bit for bit the same,
+//! from the time record and its angle-domain copy: the caller's own for
+//! [`PinionAngle::Tracked`] (a run keeps both); for the other two angle inputs the copy is made
+//! inside [`analyze`] and not kept, so analyse with `spectra = true` when you want them.
 
 use std::f64::consts::PI;
 
@@ -278,7 +281,8 @@ pub fn analyze_with(
 /// The spectra (steps 2–4 of the module documentation) of `input`'s time record and of its
 /// angle-domain copy `angle` over its first `revolutions` whole revolutions (the TSA's), with
 /// `options`' window, Welch settings, harmonics and sidebands: what [`analyze_with`] computes
-/// when [`AnalysisOptions::spectra`] is true, bit for bit.
+/// when [`AnalysisOptions::spectra`] is true, bit for bit, given the same `angle` (the one of
+/// [`PinionAngle::Tracked`]; `input.pinion_angle` itself is not read).
 pub fn spectra_of(
     planner: &mut FftPlanner,
     input: &SignalInput,

@@ -29,7 +29,9 @@ pub mod tracking;
 pub mod tsa;
 pub mod window;
 
-pub use analysis::{analyze, Analysis, AnalysisOptions, PinionAngle, SignalInput, DIFFERENCE_FLOOR};
+pub use analysis::{
+    analyze, spectra_of, Analysis, AnalysisOptions, PinionAngle, SignalInput, Spectra, DIFFERENCE_FLOOR,
+};
 pub use harmonics::{LineKind, SpectralLine};
 pub use indicators::{Indicators, SignalStatistics};
 pub use noise::GaussianNoise;

@@ -105,7 +105,8 @@ impl AngleStep {
             }
             let dg = (3.0 * c3 * t + 2.0 * c2) * t + c1;
             let newton = t - g / dg;
-            let is_newton = dg > 0.0 && newton > lo && newton < hi;
+            // Inclusive: at the root within an ulp, Newton lands on the bound just set.
+            let is_newton = dg > 0.0 && newton >= lo && newton <= hi;
             let next = if is_newton { newton } else { 0.5 * (lo + hi) };
             let step = (next - t).abs();
             let curvature = (6.0 * c3 * t + 2.0 * c2).abs() / (2.0 * dg);
@@ -232,6 +233,7 @@ impl HermiteResampler {
     /// (same θ1, ω1): the companion's TSA is bit for bit that of a [`HermiteResampler::folding`]
     /// resampler fed the copy, without solving the angle inversion a second time.
     pub fn with_companion(mut self) -> Self {
+        debug_assert_eq!(self.count, 0, "a companion must see every sample");
         self.companion = Some(Companion { previous: (0.0, 0.0), fold: Fold::new(self.samples_per_rev) });
         self
     }
@@ -264,7 +266,9 @@ impl HermiteResampler {
         }
         let index = self.count;
         self.count += 1;
-        let bad = [s.theta, s.omega, s.value, s.rate].into_iter().find(|v| !v.is_finite());
+        let bad = [s.theta, s.omega, s.value, s.rate, companion_value, companion_rate]
+            .into_iter()
+            .find(|v| !v.is_finite());
         if let Some(value) = bad {
             self.problem = Some(Error::NonFiniteSample { signal: "tracked signal", index, value });
             return;
@@ -533,22 +537,26 @@ mod tests {
     fn angle_inversion_is_exact_to_the_step_after_many_revolutions() {
         // 1 µs steps 1000 revolutions on (θ ≈ 6283 rad): the angle travelled u(τ) meets φ − θ_a
         // within a few ε of the step Δθ, where θ itself rounds at ε θ = 1.4e-12 rad (1e-8 of
-        // the step). Also a speed that changes tenfold within the step (the bracket holds).
+        // the step). Also a speed that changes tenfold within the step, and one that starts
+        // or ends at standstill (Newton then converges from one side onto the bound it set).
         let h = 1e-6;
-        for (omega_a, omega_b) in [(125.66, 125.67), (20.0, 200.0), (200.0, 20.0)] {
+        for (omega_a, omega_b) in
+            [(125.66, 125.67), (20.0, 200.0), (200.0, 20.0), (0.0, 200.0), (1.0, 1000.0), (200.0, 0.0)]
+        {
             let theta_a = 2.0 * PI * 1000.0 + 0.123;
             let delta = 0.5 * h * (omega_a + omega_b);
             let a = TrackedSample { theta: theta_a, omega: omega_a, value: 0.0, rate: 0.0 };
             let b = TrackedSample { theta: theta_a + delta, omega: omega_b, value: 0.0, rate: 0.0 };
             let delta = b.theta - a.theta;
             let step = AngleStep::new(&a, &b, h);
-            for fraction in [0.0, 1e-9, 0.25, 0.5, 0.77, 1.0 - 1e-9, 1.0] {
-                let phi = a.theta + fraction * delta;
+            // 1001 angles across the step (a stall at the root hit ~0.5 % of them).
+            for k in 0..=1000 {
+                let phi = a.theta + k as f64 / 1000.0 * delta;
                 let t = step.solve(phi);
                 assert!((0.0..=1.0).contains(&t));
                 let u = hermite(0.0, omega_a, delta, omega_b, h, t);
                 let error = (u - (phi - a.theta)).abs() / delta;
-                assert!(error < 4.0 * f64::EPSILON, "ω {omega_a}→{omega_b}, {fraction}: {error:e}");
+                assert!(error < 4.0 * f64::EPSILON, "ω {omega_a}→{omega_b}, k = {k}: {error:e}");
             }
         }
     }
@@ -591,9 +599,10 @@ mod tests {
         // companion's TSA is bit for bit a folding resampler's fed the copy, and the record's
         // own output is unchanged by carrying it.
         let fs = 3000.0;
-        let theta = |t: f64| 0.4 + 2.0 * PI * 10.0 * t + 0.03 * (20.0 * t).sin();
+        // θ(0) = 0 is a grid point: the first sample is stored as it is (`emit_at_start`).
+        let theta = |t: f64| 2.0 * PI * 10.0 * t + 0.03 * (20.0 * t).sin();
         let omega = |t: f64| 2.0 * PI * 10.0 + 0.6 * (20.0 * t).cos();
-        let x = |t: f64| (4.0 * theta(t)).sin() + 0.1 * (9.0 * theta(t)).cos();
+        let x = |t: f64| (4.0 * theta(t)).sin() + 0.1 * (9.0 * theta(t)).cos() + 0.3;
         let dx = |t: f64| omega(t) * (4.0 * (4.0 * theta(t)).cos() - 0.9 * (9.0 * theta(t)).sin());
         let mut carrying = HermiteResampler::new(60, fs, 0).unwrap().with_companion();
         let mut alone = HermiteResampler::new(60, fs, 0).unwrap();
