@@ -2,7 +2,7 @@
 //! the integration"), measured as a ratio that a busy machine does not blur: each case runs with
 //! and without its analysis, the variants interleaved, and the fastest of N runs of each is
 //! kept (the shared 2-core machine's timings drift by ±30 % from minute to minute, the ratio of
-//! minima by a few per cent). `cargo bench -p geardyn-case --bench analysis_share [-- N]`
+//! minima by about ±10 %). `cargo bench -p geardyn-case --bench analysis_share [-- N]`
 //! (N = 20 by default); figures in bench/record_cost.md.
 //!
 //! The ratio is (t_with − t_without)/t_without, t_without the run with `[analysis] enabled =
