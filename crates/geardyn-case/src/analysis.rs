@@ -26,7 +26,7 @@ use geardyn::signal::{
     analysis::{analyze_with, spectra_of},
     tsa::decompose,
     Analysis, AnalysisOptions, AngleSignal, FftPlanner, GaussianNoise, HermiteResampler, Indicators,
-    PinionAngle, RecordTsa, ResamplingCheck, SignalInput, TrackedSample, Tsa, DIFFERENCE_FLOOR,
+    PinionAngle, RecordTsa, ResamplingCheck, SignalInput, Spectra, TrackedSample, Tsa, DIFFERENCE_FLOOR,
 };
 use serde::{Deserialize, Serialize};
 
@@ -136,27 +136,28 @@ impl RunAnalysis {
     }
 
     /// Computes the spectra of the analysis (time spectrum, Welch PSD, order spectrum and its
-    /// lines: `analysis.spectra`), which only plots show. They are left out of the run itself:
-    /// on a long record they are FFTs of the whole record and cost more than the TSA and the
-    /// indicators (at 1 MHz, more than the integration). Bit for bit what the whole chain gives.
-    /// Nothing to do when the analysis did not run or the spectra are there.
-    pub fn compute_spectra(&mut self) -> CaseResult<()> {
-        let (Some(a), Some(record)) = (&mut self.analysis, &self.record) else { return Ok(()) };
-        let input = SignalInput {
-            values: &record.values,
-            sample_rate_hz: self.summary.sample_rate_hz,
-            pinion_angle: PinionAngle::Tracked { signal: &record.angle, shaft_hz: a.shaft_hz },
-            pinion_teeth: self.summary.teeth[0],
-            gear_teeth: Some(self.summary.teeth[1]),
-            faulty_tooth_angle_rad: None,
-        };
-        let spectra = PLANNER.with(|planner| {
-            spectra_of(&mut planner.borrow_mut(), &input, &record.angle, a.tsa.revolutions, &run_options())
-        });
-        a.spectra =
-            Some(spectra.map_err(|source| CaseError::Model { context: "the spectra".into(), source })?);
-        self.record = None;
-        Ok(())
+    /// lines: `analysis.spectra`), which only plots show, and returns the analysis with them
+    /// (None when the analysis did not run). They are left out of the run itself: on a long
+    /// record they are FFTs of the whole record and cost more than the TSA and the indicators
+    /// (at 1 MHz, more than the integration). Bit for bit what the whole chain gives; computed
+    /// once.
+    pub fn compute_spectra(&mut self) -> CaseResult<Option<(&Analysis, &Spectra)>> {
+        if let (Some(a), Some(record)) = (&mut self.analysis, &self.record) {
+            let input = SignalInput {
+                values: &record.values,
+                sample_rate_hz: self.summary.sample_rate_hz,
+                pinion_angle: PinionAngle::Tracked { signal: &record.angle, shaft_hz: a.shaft_hz },
+                pinion_teeth: self.summary.teeth[0],
+                gear_teeth: Some(self.summary.teeth[1]),
+                faulty_tooth_angle_rad: None,
+            };
+            let spectra = PLANNER
+                .with(|planner| spectra_of(&mut planner.borrow_mut(), &input, &record.angle, &run_options()))
+                .map_err(|source| CaseError::Model { context: "the spectra".into(), source })?;
+            a.spectra = Some(spectra);
+            self.record = None;
+        }
+        Ok(self.analysis.as_ref().and_then(|a| a.spectra.as_ref().map(|s| (a, s))))
     }
 }
 
@@ -430,17 +431,19 @@ fn finish_check(
     a: &Analysis,
     companion: Option<geardyn::Result<Tsa>>,
 ) -> geardyn::Result<f64> {
-    match companion {
-        None => {
-            let record = RecordTsa { tsa: &a.tsa, difference: &a.decomposition.difference };
-            check.finish_with(planner, &a.orders, Some(record))
-        }
+    let noise_free = match companion {
         Some(tsa) => {
             let tsa = tsa?;
             let difference = decompose(planner, &tsa, &a.orders)?.difference;
-            check.finish_with(planner, &a.orders, Some(RecordTsa { tsa: &tsa, difference: &difference }))
+            Some((tsa, difference))
         }
-    }
+        None => None,
+    };
+    let record = match &noise_free {
+        Some((tsa, difference)) => RecordTsa { tsa, difference },
+        None => RecordTsa { tsa: &a.tsa, difference: &a.decomposition.difference },
+    };
+    check.finish_with(planner, &a.orders, Some(record))
 }
 
 /// The analysis chain on the order-tracked record (without the spectra, [`run_options`]), the

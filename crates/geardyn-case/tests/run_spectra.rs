@@ -18,9 +18,8 @@ fn a_runs_spectra_are_the_whole_chains_when_asked() {
     assert_eq!(settings.first_sample, Some(0), "4 revolutions: every written sample is analysed");
     assert!(run.analysis.analysis.as_ref().expect("an analysis").spectra.is_none());
 
-    run.analysis.compute_spectra().unwrap();
-    let a = run.analysis.analysis.as_ref().unwrap();
-    let spectra = a.spectra.clone().expect("computed");
+    let (a, spectra) = run.analysis.compute_spectra().unwrap().expect("the run has an analysis");
+    let spectra = spectra.clone();
 
     let get = |name: &str| rec.get(name).unwrap_or_else(|| panic!("channel {name}"));
     let (fs, n) = (settings.sample_rate_hz, settings.samples_per_revolution);
@@ -47,6 +46,7 @@ fn a_runs_spectra_are_the_whole_chains_when_asked() {
     assert_eq!(format!("{:?}", whole.spectra.expect("the default computes them")), format!("{spectra:?}"));
     assert!(spectra.lines.iter().any(|l| l.amplitude > 0.0), "the mesh lines are found");
 
-    run.analysis.compute_spectra().unwrap();
+    let (_, again) = run.analysis.compute_spectra().unwrap().expect("the run has an analysis");
+    assert_eq!(format!("{again:?}"), format!("{spectra:?}"));
     assert_eq!(format!("{:?}", run.analysis.analysis.unwrap().spectra.unwrap()), format!("{spectra:?}"));
 }

@@ -22,7 +22,8 @@ use geardyn::signal::analysis::spectra_of;
 use geardyn::signal::resample::{constant_speed_angle, resample_to_angle};
 use geardyn::signal::tsa::time_synchronous_average;
 use geardyn::signal::{
-    amplitude_spectrum, analyze, AnalysisOptions, FftPlanner, LineKind, PinionAngle, SignalInput, Window,
+    amplitude_spectrum, analyze, AnalysisOptions, AngleSignal, FftPlanner, LineKind, PinionAngle,
+    SignalInput, Window,
 };
 use geardyn::Error;
 use signal_common::{healthy_mesh, Gaussian};
@@ -130,13 +131,13 @@ fn spectra_left_out_and_computed_later_are_the_same_bits() {
         format!("{:?}", geardyn::signal::Analysis { spectra: None, ..a.clone() })
     };
     assert_eq!(without(&full), format!("{lean:?}"));
-    let later =
-        spectra_of(&mut FftPlanner::new(), &input, &angle, lean.tsa.revolutions, &lean_options).unwrap();
+    let later = spectra_of(&mut FftPlanner::new(), &input, &angle, &lean_options).unwrap();
     assert_eq!(format!("{later:?}"), format!("{spectra:?}"));
-    // Asking for more revolutions than the angle signal holds is an error, not a panic.
+    // An angle signal shorter than one revolution has no order spectrum: an error, not a panic.
+    let short = AngleSignal { values: angle.values[..19 * 30 - 1].to_vec(), ..angle.clone() };
     assert!(matches!(
-        spectra_of(&mut FftPlanner::new(), &input, &angle, 6, &lean_options),
-        Err(Error::SignalTooShort { .. })
+        spectra_of(&mut FftPlanner::new(), &input, &short, &lean_options),
+        Err(Error::TooFewRevolutions { .. })
     ));
 }
 

@@ -186,9 +186,7 @@ fn write_sensor(sensor: &geardyn_case::SensorRun, dir: &Path) -> CliResult<()> {
 /// DIR/spectrum.{png,svg} (mesh harmonics and sidebands marked) and DIR/tsa.{png,svg} (the
 /// faulty tooth marked) of the run's analysis, when there is one.
 fn analysis_plots(run: &mut geardyn_case::RunAnalysis, natural_hz: &[f64], dir: &Path) -> CliResult<()> {
-    run.compute_spectra()?;
-    let Some(a) = &run.analysis else { return Ok(()) };
-    let spectra = a.computed_spectra().map_err(|source| CliError::model("the spectra", source))?;
+    let Some((a, spectra)) = run.compute_spectra()? else { return Ok(()) };
     let name = "dte_m";
     for (stem, figure) in [
         ("spectrum", crate::plot::signal::spectrum_figure(a, spectra, name, natural_hz)),

@@ -248,7 +248,7 @@ pub fn analyze_with(
     };
     let tsa = time_synchronous_average(angle_signal, 1)?;
     let spectra = match options.spectra {
-        true => Some(spectra_of(planner, input, angle_signal, tsa.revolutions, options)?),
+        true => Some(spectra_of(planner, input, angle_signal, options)?),
         false => None,
     };
     let orders = RegularOrders {
@@ -279,24 +279,28 @@ pub fn analyze_with(
 }
 
 /// The spectra (steps 2–4 of the module documentation) of `input`'s time record and of its
-/// angle-domain copy `angle` over its first `revolutions` whole revolutions (the TSA's), with
-/// `options`' window, Welch settings, harmonics and sidebands: what [`analyze_with`] computes
-/// when [`AnalysisOptions::spectra`] is true, bit for bit, given the same `angle` (the one of
+/// angle-domain copy `angle` over its whole revolutions (the TSA's), with `options`' window,
+/// Welch settings, harmonics and sidebands: what [`analyze_with`] computes when
+/// [`AnalysisOptions::spectra`] is true, bit for bit, given the same `angle` (the one of
 /// [`PinionAngle::Tracked`]; `input.pinion_angle` itself is not read).
 pub fn spectra_of(
     planner: &mut FftPlanner,
     input: &SignalInput,
     angle: &AngleSignal,
-    revolutions: usize,
     options: &AnalysisOptions,
 ) -> Result<Spectra> {
     let (x, fs) = (input.values, input.sample_rate_hz);
     let n = angle.samples_per_rev;
-    let whole = angle.values.get(..revolutions * n).ok_or(Error::SignalTooShort {
-        samples: angle.values.len(),
-        needed: revolutions * n,
-        what: "the order spectrum",
-    })?;
+    // The whole revolutions, counted as `time_synchronous_average` counts them.
+    let revolutions = angle.values.len() / n.max(1);
+    if revolutions == 0 {
+        return Err(Error::TooFewRevolutions {
+            revolutions: angle.revolutions(),
+            samples: angle.values.len(),
+            needed: 1,
+        });
+    }
+    let whole = &angle.values[..revolutions * n];
     let spectrum = amplitude_spectrum(planner, &remove_mean(x), fs, options.window)?;
     let psd = welch_psd(planner, x, fs, &options.welch.unwrap_or_else(|| default_welch(x.len())))?;
     let order_spectrum = amplitude_spectrum(planner, &remove_mean(whole), n as f64, options.window)?;
