@@ -9,14 +9,21 @@ use geardyn::stiffness::crack::{max_crack_depth, DEFAULT_CRACK_ANGLE_DEG};
 use geardyn::{Fault, Geometry, ToothForm, WheelId};
 
 use crate::error::InvalidKey;
-use crate::schema::{invalid, FaultKindName, FaultSection, ToothSelector, WheelName};
+use crate::schema::{invalid, FaultKindName, FaultSection, ToothSelector};
 use crate::width_faults;
 
-/// The wheel of a fault.
-pub fn wheel_id(w: WheelName) -> WheelId {
-    match w {
-        WheelName::Pinion => WheelId::Pinion,
-        WheelName::Gear => WheelId::Gear,
+/// The wheel of fault `i` of a pair: `pinion` or `gear` (a train's wheel names are mapped to
+/// these for each mesh's pair, [`crate::train`]).
+pub fn wheel_id(i: usize, wheel: &str) -> Result<WheelId, InvalidKey> {
+    match wheel {
+        "pinion" => Ok(WheelId::Pinion),
+        "gear" => Ok(WheelId::Gear),
+        other => Err(invalid(
+            &format!("fault.{i}.wheel"),
+            other,
+            "a pair's faults are on \"pinion\" or \"gear\" (wheel names are for [[wheel]] trains)",
+            "write wheel = \"pinion\" or wheel = \"gear\"",
+        )),
     }
 }
 
@@ -62,7 +69,7 @@ pub fn faults(
     geometry: &Geometry,
     form: ToothForm,
 ) -> Result<Vec<Fault>, InvalidKey> {
-    let site = Site { i, wheel: wheel_id(f.wheel) };
+    let site = Site { i, wheel: wheel_id(i, &f.wheel)? };
     site.keys_of_kind(f)?;
     if let ToothSelector::Name(name) = &f.tooth {
         if name != "all" {

@@ -194,7 +194,7 @@ impl Case {
                     crate::schema::ToothSelector::Index(t) => t.max(0) as u32,
                     crate::schema::ToothSelector::Name(_) => 0,
                 };
-                (crate::faults::wheel_id(f.wheel), tooth, angle)
+                (crate::faults::wheel_id(0, &f.wheel).unwrap_or(WheelId::Pinion), tooth, angle)
             })
             .unwrap_or((WheelId::Pinion, 0, DEFAULT_CRACK_ANGLE_DEG.to_radians()))
     }

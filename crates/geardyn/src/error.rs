@@ -151,6 +151,16 @@ pub enum Error {
         reason: &'static str,
     },
 
+    /// A gear train whose elements do not assemble (a mesh naming an unknown wheel, a loop, a
+    /// wheel in no mesh …); `element` names it as the case does (`mesh.1.wheels`).
+    #[error("{element}: {rule}")]
+    Train {
+        /// The element (or key) at fault.
+        element: String,
+        /// What is wrong and what to do.
+        rule: String,
+    },
+
     /// A combination of dynamic-model options that is not supported.
     #[error("{what}: {rule}")]
     Unsupported {

@@ -13,9 +13,9 @@ pub struct FaultSection {
     /// `stiffness_reduction`, `root_crack`, `spall`, `pitting`, `chipped_tooth`, `missing_tooth`
     /// or `broken_tooth`.
     pub kind: FaultKindName,
-    /// `pinion` (default) or `gear`.
+    /// `pinion` (default) or `gear`; in a train, the name of a `[[wheel]]`.
     #[serde(default = "default_fault_wheel")]
-    pub wheel: WheelName,
+    pub wheel: String,
     /// Index of the faulty tooth, 0-based. Default 0. `pitting` also takes `"all"` (every tooth
     /// of the wheel, each with its own pits).
     #[serde(default)]
@@ -55,8 +55,8 @@ pub struct FaultSection {
     pub seed: Option<u64>,
 }
 
-fn default_fault_wheel() -> WheelName {
-    WheelName::Pinion
+fn default_fault_wheel() -> String {
+    "pinion".into()
 }
 
 /// `tooth`: an index, or `"all"` (pitting).
@@ -110,12 +110,3 @@ impl FaultKindName {
     }
 }
 
-/// `pinion` or `gear`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum WheelName {
-    /// Wheel 1.
-    Pinion,
-    /// Wheel 2.
-    Gear,
-}

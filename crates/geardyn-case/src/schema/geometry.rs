@@ -46,6 +46,9 @@ impl Default for PairSection {
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct WheelSection {
+    /// The wheel's name in a train (`[[wheel]] name = "p1"`; not a key of `[pinion]`/`[gear]`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
     /// Number of teeth. Required.
     pub teeth: Option<i64>,
     /// Profile shift coefficient x. Default 0.
@@ -87,6 +90,7 @@ impl Default for WheelSection {
     fn default() -> Self {
         let w = Wheel::default();
         WheelSection {
+            name: None,
             teeth: None,
             profile_shift: w.profile_shift,
             face_width_mm: None,

@@ -13,6 +13,7 @@ mod operating;
 mod sensor;
 mod simulation;
 mod stiffness;
+mod train;
 
 use serde::{Deserialize, Serialize};
 
@@ -28,6 +29,7 @@ pub use operating::*;
 pub use sensor::*;
 pub use simulation::*;
 pub use stiffness::*;
+pub use train::*;
 
 /// A whole case file.
 #[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
@@ -87,6 +89,23 @@ pub struct Case {
     /// Flank wear of `geardyn wear` (SPEC §3); absent: the default coefficient.
     #[serde(default)]
     pub wear: Option<WearSection>,
+    /// The wheels of a gear train (SPEC §5.5, `[[wheel]]`); empty: the pair of `[pinion]` and
+    /// `[gear]`.
+    #[serde(default, rename = "wheel", skip_serializing_if = "Vec::is_empty")]
+    pub wheels: Vec<WheelSection>,
+    /// The meshes of a gear train (`[[mesh]]`).
+    #[serde(default, rename = "mesh", skip_serializing_if = "Vec::is_empty")]
+    pub meshes: Vec<MeshEntry>,
+    /// The shafts of a gear train (`[[shaft]]`).
+    #[serde(default, rename = "shaft", skip_serializing_if = "Vec::is_empty")]
+    pub shafts: Vec<ShaftEntry>,
+}
+
+impl Case {
+    /// Whether the case is a gear train (`[[wheel]]`, `[[mesh]]`) rather than one pair.
+    pub fn is_train(&self) -> bool {
+        !self.wheels.is_empty() || !self.meshes.is_empty() || !self.shafts.is_empty()
+    }
 }
 
 // ---- conversion to the library's SI types ---------------------------------------------

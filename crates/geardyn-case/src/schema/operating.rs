@@ -44,6 +44,13 @@ pub struct OperatingSection {
     /// `{ amplitude_percent, bandwidth_hz, seed }` — RMS in % of the speed, a flat spectrum up to
     /// `bandwidth_hz`, the same on every machine for a seed (default 1).
     pub speed_fluctuation: Option<SpeedFluctuation>,
+    /// A train's driven wheel (`[[wheel]]` name): `speed_rpm` and `torque_nm` are its. Required
+    /// in a train.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub drive_wheel: Option<String>,
+    /// A train's braked wheel (`[[wheel]]` name): the load acts on it. Required in a train.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub load_wheel: Option<String>,
 }
 
 /// `[operating] speed_profile`.

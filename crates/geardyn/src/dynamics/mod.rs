@@ -16,6 +16,7 @@ mod pair_contact;
 pub mod profile;
 pub mod reduced;
 pub mod sliding;
+pub mod train;
 pub mod transmission_error;
 
 use crate::error::{require_positive, Result};
@@ -38,6 +39,7 @@ pub use mode::{MeshMode, ModePair, Sliding};
 pub use model::{MeshState, TorsionalModel};
 pub use profile::{Fluctuation, OperatingProfile, PiecewiseLinear};
 pub use reduced::ReducedModel;
+pub use train::{simulate_train, TrainModel, TrainSample, TrainSpec};
 pub use transmission_error::{ErrorHarmonic, TransmissionError};
 
 /// Everything besides geometry and stiffness that defines the dynamic model.

@@ -80,6 +80,14 @@ pub struct MeshMode {
     pub pairs: [ModePair; MAX_PAIRS],
 }
 
+impl Default for MeshMode {
+    /// No pairs, drive flanks, an unbounded segment (a placeholder before a mesh's first
+    /// segment is entered).
+    fn default() -> Self {
+        MeshMode { contact: ContactMode::Drive, segment: Segment::UNBOUNDED, len: 0, pairs: Default::default() }
+    }
+}
+
 impl MeshMode {
     /// The valid pairs.
     #[inline]

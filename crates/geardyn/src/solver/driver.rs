@@ -87,13 +87,21 @@ impl<S: EventSystem<N>, const N: usize> Stepper<'_, S, N> {
     /// The first try of a step from t: (h, landing on the segment end, reaching the end of the
     /// run). A step predicted to pass the segment end is shortened to the time the quadratic
     /// θ + θ̇τ + θ̈τ²/2 reaches it; RK4 takes two halves instead of a sliver before an event.
-    fn plan(&self, t: f64, y: &[f64; N], f: &[f64; N], h: f64, t_end: f64, end: f64) -> (f64, bool, bool) {
+    fn plan(
+        &self,
+        t: f64,
+        y: &[f64; N],
+        f: &[f64; N],
+        h: f64,
+        t_end: f64,
+        ctx: &Context<S::Mode>,
+    ) -> (f64, bool, bool) {
         let sys = self.sys;
         let remaining = t_end - t;
         let mut h_try = h.min(remaining);
         let mut to_end = h_try >= remaining;
-        let (rate, accel) = sys.mesh_rate(t, y, f);
-        let tau = time_to_angle(sys.mesh_angle(t, y), rate, accel, end);
+        let l = sys.landing(t, y, f, ctx);
+        let tau = time_to_angle(l.angle, l.rate, l.accel, l.end);
         let mut landing = false;
         if tau <= h_try {
             (h_try, landing, to_end) = (tau, true, false);
@@ -113,24 +121,22 @@ impl<S: EventSystem<N>, const N: usize> Stepper<'_, S, N> {
         step: &mut Taken<N>,
         ctx: &Context<S::Mode>,
         landing: bool,
-        tol: f64,
     ) -> Result<bool> {
         let sys = self.sys;
-        let mut theta1 = sys.mesh_angle(t + *h_try, &step.y1);
-        if !(landing || theta1 > ctx.segment.end + tol) {
+        let mut l = sys.landing(t + *h_try, &step.y1, &step.f1, ctx);
+        if !(landing || l.angle > l.end + l.tolerance) {
             return Ok(false);
         }
         let mut tries = 0;
-        while (theta1 - ctx.segment.end).abs() > tol {
+        while (l.angle - l.end).abs() > l.tolerance {
             tries += 1;
             if tries > 8 {
                 return Err(Error::SolverFailed { t, reason: "a step could not land on a mesh event" });
             }
-            let (w, _) = sys.mesh_rate(t + *h_try, &step.y1, &step.f1);
-            *h_try += (ctx.segment.end - theta1) / w;
+            *h_try += (l.end - l.angle) / l.rate;
             *step = self.take(t, y, f, *h_try, ctx);
             self.stats.redone_steps += 1;
-            theta1 = sys.mesh_angle(t + *h_try, &step.y1);
+            l = sys.landing(t + *h_try, &step.y1, &step.f1, ctx);
         }
         Ok(true)
     }
@@ -222,7 +228,6 @@ where
     let mut st = Stepper { sys, method: options.method, stats: SolverStats::default() };
     let mut ctrl = dopri5::Controller::default();
     let t_end = grid.end();
-    let tol = sys.landing_tolerance();
     let (mut t, mut y) = (t0, y0);
     let segment = sys.segment(sys.mesh_angle(t, &y));
     let mode = sys.enter_segment(t, &y, &segment, sys.initial_mode(t, &y));
@@ -241,12 +246,13 @@ where
         if s.steps + s.rejected_steps + s.redone_steps >= options.max_steps {
             return Err(Error::SolverFailed { t, reason: "the step limit was reached" });
         }
-        if sys.mesh_angle(t, &y) >= ctx.segment.end - tol {
+        let arrived = sys.landing(t, &y, &f, &ctx);
+        if arrived.angle >= arrived.end - arrived.tolerance {
             // Arrived on the event by a step that ended for another reason.
             f = st.enter_segment(t, &y, &mut ctx);
             continue;
         }
-        let (mut h_try, landing, mut to_end) = st.plan(t, &y, &f, h, t_end, ctx.segment.end);
+        let (mut h_try, landing, mut to_end) = st.plan(t, &y, &f, h, t_end, &ctx);
         // (A last step shorter than that, left by rounding before the end, is still taken.)
         if !(h_try > 16.0 * f64::EPSILON * t.abs().max(sys.time_scale())) && !landing && !to_end {
             return Err(Error::SolverFailed { t, reason: "the step size fell below the time resolution" });
@@ -258,7 +264,7 @@ where
             continue;
         }
         let err = step.err;
-        let mut landing = st.land((t, &y, &f), &mut h_try, &mut step, &ctx, landing, tol)?;
+        let mut landing = st.land((t, &y, &f), &mut h_try, &mut step, &ctx, landing)?;
         if landing {
             to_end = false;
         }

@@ -56,6 +56,24 @@ impl Segment {
     }
 }
 
+/// The known event a step must land on, as the system sees it at one state: the angle that
+/// reaches its next event first (for a model of one mesh, its pinion angle; for a train, the
+/// driving-wheel angle of the mesh whose event comes first), that event's angle, the angle's
+/// rate and acceleration, and the landing tolerance in that angle ([`EventSystem::landing`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Landing {
+    /// The angle, rad.
+    pub angle: f64,
+    /// Its next event, rad (`f64::INFINITY` if none).
+    pub end: f64,
+    /// Its rate, rad/s.
+    pub rate: f64,
+    /// Its acceleration, rad/s² (may be approximate: only the first prediction uses it).
+    pub accel: f64,
+    /// The landing tolerance in this angle, rad.
+    pub tolerance: f64,
+}
+
 /// What a right-hand side is evaluated with besides (t, y): the mesh segment and the frozen
 /// discrete mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -97,6 +115,23 @@ pub trait EventSystem<const N: usize> {
     /// Default: unchanged.
     fn enter_segment(&self, _t: f64, _y: &[f64; N], _segment: &Segment, mode: Self::Mode) -> Self::Mode {
         mode
+    }
+
+    /// The known event the next step must land on (see [`Landing`]). Default: the one mesh
+    /// angle [`Self::mesh_angle`] against the end of the step's segment, with
+    /// [`Self::mesh_rate`] and [`Self::landing_tolerance`]. A system of several meshes keeps
+    /// each mesh's segment in its mode and returns the mesh whose event comes first (the
+    /// driver then never reads `ctx.segment`).
+    #[inline]
+    fn landing(&self, t: f64, y: &[f64; N], dy: &[f64; N], ctx: &Context<Self::Mode>) -> Landing {
+        let (rate, accel) = self.mesh_rate(t, y, dy);
+        Landing {
+            angle: self.mesh_angle(t, y),
+            end: ctx.segment.end,
+            rate,
+            accel,
+            tolerance: self.landing_tolerance(),
+        }
     }
 
     /// A continuous function that is ≥ 0 while `mode` holds and crosses zero where it ends.

@@ -1,0 +1,240 @@
+//! A gear-train case (SPEC §5.5) → the library's [`TrainModel`]: the `[[wheel]]`, `[[mesh]]`
+//! and `[[shaft]]` entries checked with keyed errors, each mesh built as the pair case of its
+//! two wheels (so every pair key, fault, error and modification is checked and built exactly as
+//! for a pair, its messages re-addressed to the train's keys), then assembled.
+
+mod check;
+mod run;
+
+use geardyn::dynamics::train::{TrainMeshSpec, TrainShaftSpec, TrainWheelSpec};
+use geardyn::dynamics::{Load, RunOptions, TrainModel, TrainSpec};
+use geardyn::geometry::mesh_frequency;
+use geardyn::Geometry;
+
+use crate::error::{CaseError, CaseResult, InvalidKey};
+use crate::load::LoadedCase;
+use crate::schema::{invalid, Case, DriveName, WheelSection};
+use crate::simulation::{run_options, RunContext};
+
+pub use run::{simulate_train_observed, simulate_train_recorded, train_channels, train_row, MeshSummary, TrainSummary};
+
+/// A train case built: the model and its run options.
+#[derive(Debug, Clone)]
+pub struct PreparedTrain {
+    /// The case.
+    pub case: Case,
+    /// The assembled model.
+    pub model: TrainModel,
+    /// The geometry of each mesh's pair (mesh order).
+    pub geometries: Vec<Geometry>,
+    /// Duration, sampling, solver.
+    pub run: RunOptions,
+}
+
+/// Builds a train case's model (see the module doc).
+pub fn prepare_train(loaded: &LoadedCase) -> CaseResult<PreparedTrain> {
+    let case = &loaded.case;
+    let names = check::check_train(case)?;
+    let index = |name: &str| names.wheels.iter().position(|w| w == name).unwrap_or(0);
+    let mut meshes = Vec::new();
+    let mut geometries = Vec::new();
+    let mut inertia: Vec<Option<f64>> = vec![None; case.wheels.len()];
+    for (m, entry) in case.meshes.iter().enumerate() {
+        let [a, b] = [index(&entry.wheels[0]), index(&entry.wheels[1])];
+        let pair_case = pair_case(case, m, [a, b]);
+        let sub = LoadedCase { case: pair_case, path: loaded.path.clone() };
+        let prepared = crate::pipeline::prepare(&sub).map_err(|e| readdress(e, case, m, [a, b]))?;
+        check::check_center_distance(entry, m, &prepared.geometry)?;
+        for (k, w) in [a, b].into_iter().enumerate() {
+            inertia[w].get_or_insert(prepared.geometry.inertia[k]);
+        }
+        meshes.push(TrainMeshSpec { name: names.meshes[m].clone(), wheels: [a, b], pair: prepared.model });
+        geometries.push(prepared.geometry);
+    }
+    let wheels = names
+        .wheels
+        .iter()
+        .zip(&inertia)
+        .map(|(name, j)| TrainWheelSpec { name: name.clone(), inertia: j.unwrap_or(0.0) })
+        .collect();
+    let shafts = case
+        .shafts
+        .iter()
+        .enumerate()
+        .map(|(i, s)| TrainShaftSpec {
+            name: names.shafts[i].clone(),
+            wheels: [index(&s.wheels[0]), index(&s.wheels[1])],
+            stiffness: s.torsional_stiffness_nm_per_rad,
+            damping: s.torsional_damping_nm_s_per_rad.unwrap_or(0.0),
+        })
+        .collect();
+    let op = &case.operating;
+    let (drive_wheel, load_wheel) = (index(names.drive.as_str()), index(names.load.as_str()));
+    // The drive of the first pair: the top-level [operating] keys, checked there.
+    let first = crate::dynamics::dynamics_options(&pair_case(case, 0, meshes[0].wheels), &geometries[0])?;
+    let mut spec = TrainSpec {
+        wheels,
+        meshes,
+        shafts,
+        drive_wheel,
+        load_wheel,
+        drive: first.drive.clone(),
+        load: Load::Torque { torque: 0.0 },
+        speed: first.speed,
+    };
+    // The train's ratio from an unloaded assembly, then the load that balances the drive.
+    let unloaded = TrainModel::new(spec.clone()).map_err(train_error)?;
+    let ratio = unloaded.overall_ratio();
+    let load_speed = first.speed / ratio;
+    let torque = op.load_torque_nm.unwrap_or(ratio * first.drive.nominal_torque());
+    spec.load = match first.load {
+        Load::Torque { .. } => Load::Torque { torque },
+        Load::Viscous { .. } => Load::Viscous { torque, speed: load_speed },
+        Load::Quadratic { .. } => Load::Quadratic { torque, speed: load_speed },
+    };
+    let model = TrainModel::new(spec).map_err(train_error)?;
+    if op.drive == DriveName::Motor {
+        crate::plausibility::check_motor_torque(op.torque_nm.unwrap_or(0.0))?;
+    }
+    let top_mesh_frequency = (0..model.meshes.len()).map(|m| model.mesh_frequency(m)).fold(0.0, f64::max);
+    let top_natural = model.meshes.iter().map(|m| m.pair.natural_frequency()).fold(0.0, f64::max);
+    let ctx = RunContext {
+        pinion_speed: first.speed,
+        mesh_frequency: top_mesh_frequency.max(mesh_frequency(geometries[0].pair.pinion.teeth, first.speed)),
+        natural_frequency: top_natural / std::f64::consts::TAU,
+        profile_end: None,
+    };
+    let run = run_options(&case.simulation, &ctx)?;
+    Ok(PreparedTrain { case: case.clone(), model, geometries, run })
+}
+
+fn train_error(e: geardyn::Error) -> CaseError {
+    match e {
+        geardyn::Error::Train { element, rule } => CaseError::Invalid(InvalidKey {
+            key: element,
+            value: "(the train)".into(),
+            rule,
+            fix: "see SPEC §5.5 and examples/two-stage.toml".into(),
+        }),
+        other => CaseError::Model { context: "the gear train".into(), source: other },
+    }
+}
+
+/// The pair case of mesh m with wheels `[a, b]`: its `[pair]` keys, the two wheels as pinion
+/// and gear, the mesh's (or the top-level) stiffness, damping and friction, the faults on its
+/// two wheels, the top-level operating point (its drive only is read from it).
+fn pair_case(case: &Case, m: usize, [a, b]: [usize; 2]) -> Case {
+    let entry = &case.meshes[m];
+    let wheel = |i: usize| WheelSection { name: None, ..case.wheels[i].clone() };
+    let names = [case.wheels[a].name.clone(), case.wheels[b].name.clone()];
+    let faults = case
+        .faults
+        .iter()
+        .filter_map(|f| {
+            let role = match names.iter().position(|n| n.as_deref() == Some(f.wheel.as_str()))? {
+                0 => "pinion",
+                _ => "gear",
+            };
+            Some(crate::schema::FaultSection { wheel: role.into(), ..f.clone() })
+        })
+        .collect();
+    let mut operating = case.operating.clone();
+    operating.drive_wheel = None;
+    operating.load_wheel = None;
+    Case {
+        description: None,
+        pair: entry.pair(),
+        pinion: wheel(a),
+        gear: wheel(b),
+        inertia: case.inertia.clone(),
+        operating,
+        stiffness: entry.stiffness.clone().unwrap_or_else(|| case.stiffness.clone()),
+        damping: entry.damping.clone().unwrap_or_else(|| case.damping.clone()),
+        friction: entry.friction.clone().unwrap_or_else(|| case.friction.clone()),
+        lubricant: case.lubricant.clone(),
+        bearing: case.bearing.clone(),
+        faults,
+        simulation: case.simulation.clone(),
+        analysis: Default::default(),
+        model: Default::default(),
+        driveline: None,
+        sensor: None,
+        wear: None,
+        wheels: Vec::new(),
+        meshes: Vec::new(),
+        shafts: Vec::new(),
+    }
+}
+
+/// A pair case's error in the train's keys: `pinion.*`/`gear.*` → `wheel.<i>.*`, `pair.*` →
+/// `mesh.<m>.*`, a mesh's own `stiffness`/`damping`/`friction` → `mesh.<m>.…`, `fault.<k>` → the
+/// train's index of that fault.
+fn readdress(e: CaseError, case: &Case, m: usize, [a, b]: [usize; 2]) -> CaseError {
+    let CaseError::Invalid(mut key) = e else { return prefix_context(e, case, m) };
+    let entry = &case.meshes[m];
+    let own = |section: &str| match section {
+        "stiffness" => entry.stiffness.is_some(),
+        "damping" => entry.damping.is_some(),
+        "friction" => entry.friction.is_some(),
+        _ => false,
+    };
+    let (head, rest) = key.key.split_once('.').unwrap_or((key.key.as_str(), ""));
+    let new = match head {
+        "pinion" => Some(format!("wheel.{a}.{rest}")),
+        "gear" => Some(format!("wheel.{b}.{rest}")),
+        "pair" => Some(format!("mesh.{m}.{rest}")),
+        s if own(s) => Some(format!("mesh.{m}.{}", key.key)),
+        "fault" => {
+            let (k, tail) = rest.split_once('.').unwrap_or((rest, ""));
+            let names = [case.wheels[a].name.as_deref(), case.wheels[b].name.as_deref()];
+            let on_mesh: Vec<usize> = (0..case.faults.len())
+                .filter(|i| names.contains(&Some(case.faults[*i].wheel.as_str())))
+                .collect();
+            k.parse::<usize>().ok().and_then(|k| on_mesh.get(k)).map(|i| format!("fault.{i}.{tail}"))
+        }
+        _ => None,
+    };
+    if let Some(new) = new {
+        key.key = new.trim_end_matches('.').to_string();
+    }
+    CaseError::Invalid(key)
+}
+
+fn prefix_context(e: CaseError, case: &Case, m: usize) -> CaseError {
+    match e {
+        CaseError::Model { context, source } => CaseError::Model {
+            context: format!("mesh {} ({context})", case.meshes[m].name.as_deref().unwrap_or("?")),
+            source,
+        },
+        other => other,
+    }
+}
+
+/// An [`InvalidKey`] error of a train key.
+pub(crate) fn bad(key: &str, value: impl ToString, rule: &str, fix: &str) -> CaseError {
+    CaseError::Invalid(invalid(key, value, rule, fix))
+}
+
+/// A pair command given a train case (or a pair case with a wheel `name`): an error naming the
+/// key.
+pub fn reject_train(case: &Case) -> CaseResult<()> {
+    if case.is_train() {
+        return Err(bad(
+            if case.wheels.is_empty() { "mesh" } else { "wheel" },
+            "(a gear train)",
+            "this command works on one pair; a gear train runs with `geardyn simulate` and `geardyn modes`",
+            "give a pair case ([pair], [pinion], [gear]), or run simulate/modes",
+        ));
+    }
+    for (key, wheel) in [("pinion.name", &case.pinion), ("gear.name", &case.gear)] {
+        if let Some(name) = &wheel.name {
+            return Err(bad(key, name, "names are for [[wheel]] entries of a train", "remove the key"));
+        }
+    }
+    for (key, set) in [("operating.drive_wheel", &case.operating.drive_wheel), ("operating.load_wheel", &case.operating.load_wheel)] {
+        if let Some(v) = set {
+            return Err(bad(key, v, "names a wheel of a [[wheel]] train; a pair drives its pinion and loads its gear", "remove the key"));
+        }
+    }
+    Ok(())
+}

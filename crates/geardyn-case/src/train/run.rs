@@ -1,0 +1,190 @@
+//! A train's run: its columns (SPEC §5.5: per wheel and per mesh), one row per sample, and the
+//! summary with each mesh's statistics.
+
+use geardyn::dynamics::{simulate_train, TrainSample};
+use geardyn::solver::SolverStats;
+use serde::Serialize;
+
+use super::PreparedTrain;
+use crate::channels::Channel;
+use crate::error::{CaseError, CaseResult};
+use crate::summary::{DteStats, ForceStats, Running};
+
+/// The columns of a train's time series, in order.
+pub fn train_channels(p: &PreparedTrain) -> Vec<Channel> {
+    let m = &p.model;
+    let mut out = vec![Channel { name: "t_s".into(), unit: "s", description: "time since the start, settling included" }];
+    let wheel = |pattern: &str, w: &str| pattern.replace("{w}", w);
+    for (pattern, unit, description) in [
+        ("theta_{w}_rad", "rad", "wheel angle, in its driven sense"),
+        ("omega_{w}_rad_s", "rad/s", "wheel speed"),
+        ("alpha_{w}_rad_s2", "rad/s^2", "wheel angular acceleration"),
+    ] {
+        for w in &m.wheel_names {
+            out.push(Channel { name: wheel(pattern, w), unit, description });
+        }
+    }
+    for mesh in &m.meshes {
+        for (pattern, unit, description) in [
+            ("dte_{w}_m", "m", "the mesh's dynamic transmission error rb_a θ_a − rb_b θ_b − e"),
+            ("dte_rate_{w}_m_s", "m/s", "rate of the mesh's DTE"),
+            ("k_{w}_n_per_m", "N/m", "the mesh's stiffness"),
+            ("mesh_force_{w}_n", "N", "the mesh's force Σ N_j"),
+            ("pairs_{w}", "1", "tooth pairs of the mesh on its path of contact"),
+        ] {
+            out.push(Channel { name: wheel(pattern, &mesh.name), unit, description });
+        }
+    }
+    out.push(Channel { name: "drive_torque_nm".into(), unit: "N m", description: "drive torque" });
+    out.push(Channel { name: "load_torque_nm".into(), unit: "N m", description: "load torque" });
+    out
+}
+
+/// The values of one sample in the order of [`train_channels`].
+pub fn train_row(p: &PreparedTrain, s: &TrainSample, out: &mut Vec<f64>) {
+    let m = &p.model;
+    out.clear();
+    out.push(s.t);
+    for values in [&s.theta, &s.omega, &s.acceleration] {
+        out.extend(m.wheel_coordinates.iter().map(|&c| values[c]));
+    }
+    for mesh in &s.meshes {
+        out.extend([mesh.dte, mesh.dte_rate, mesh.stiffness, mesh.mesh_force, mesh.pairs as f64]);
+    }
+    out.push(s.drive_torque);
+    out.push(s.load_torque);
+}
+
+/// One mesh in `summary.json` `meshes`.
+#[derive(Debug, Clone, Serialize)]
+pub struct MeshSummary {
+    /// DTE statistics, m.
+    pub dte_m: DteStats,
+    /// Mesh force statistics, N.
+    pub mesh_force_n: ForceStats,
+    /// Peak over static mesh force (None without a static force).
+    pub dynamic_factor: Option<f64>,
+    /// z_a n_a at the nominal speeds, Hz.
+    pub mesh_frequency_hz: f64,
+    /// The mesh's ratio z_b/z_a.
+    pub ratio: f64,
+    /// The driving and the driven wheel.
+    pub wheels: [String; 2],
+    /// Mean mesh stiffness of the healthy mesh, N/m.
+    pub mean_stiffness_n_per_m: f64,
+}
+
+/// `summary.json` of a train run.
+#[derive(Debug, Clone, Serialize)]
+pub struct TrainSummary {
+    /// The model: "train".
+    pub model: &'static str,
+    /// Overall ratio ω_drive/ω_load.
+    pub ratio: f64,
+    /// Each mesh's statistics, in mesh order (a JSON object keyed by the mesh's name).
+    pub meshes: indexmap_like::Meshes,
+    /// Solver statistics.
+    pub solver: SolverStats,
+    /// Samples written.
+    pub samples: u64,
+    /// The columns.
+    pub columns: Vec<String>,
+}
+
+/// A name-keyed map that keeps the mesh order in JSON.
+pub mod indexmap_like {
+    use serde::ser::SerializeMap;
+    use serde::{Serialize, Serializer};
+
+    /// (name, summary) pairs, serialised as one JSON object in this order.
+    #[derive(Debug, Clone, Default)]
+    pub struct Meshes(pub Vec<(String, super::MeshSummary)>);
+
+    impl Serialize for Meshes {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            let mut map = s.serialize_map(Some(self.0.len()))?;
+            for (k, v) in &self.0 {
+                map.serialize_entry(k, v)?;
+            }
+            map.end()
+        }
+    }
+}
+
+/// Runs a prepared train, handing every sample to `observe` (the CLI's writers); returns the
+/// summary. An observer error stops the run and is returned as `Err(Ok(e))`; a model error as
+/// `Err(Err(e))`.
+pub fn simulate_train_observed<E>(
+    p: &PreparedTrain,
+    mut observe: impl FnMut(&TrainSample) -> Result<(), E>,
+) -> Result<TrainSummary, Result<E, CaseError>> {
+    let model = &p.model;
+    let count = model.meshes.len();
+    let mut dte = vec![Running::default(); count];
+    let mut force = vec![Running::default(); count];
+    let mut samples = 0u64;
+    let mut failure = None;
+    let stats = simulate_train(model, &p.run, |s: &TrainSample| {
+        for (m, mesh) in s.meshes.iter().enumerate() {
+            dte[m].push(mesh.dte);
+            force[m].push(mesh.mesh_force);
+        }
+        samples += 1;
+        match observe(s) {
+            Ok(()) => std::ops::ControlFlow::Continue(()),
+            Err(e) => {
+                failure = Some(e);
+                std::ops::ControlFlow::Break(())
+            }
+        }
+    })
+    .map_err(|e| Err(CaseError::Model { context: "the train's run".into(), source: e }))?;
+    if let Some(e) = failure {
+        return Err(Ok(e));
+    }
+    let meshes = model
+        .meshes
+        .iter()
+        .enumerate()
+        .map(|(m, mesh)| {
+            let static_force = model.static_force[m];
+            let [ra, rb] = mesh.pair.base_radius;
+            let summary = MeshSummary {
+                dte_m: DteStats::from(&dte[m]),
+                mesh_force_n: ForceStats {
+                    mean: force[m].mean(),
+                    max: force[m].max(),
+                    min: force[m].min(),
+                    static_force,
+                },
+                dynamic_factor: (static_force > 0.0).then(|| force[m].max() / static_force),
+                mesh_frequency_hz: model.mesh_frequency(m),
+                ratio: rb / ra,
+                wheels: mesh.wheels.clone(),
+                mean_stiffness_n_per_m: mesh.pair.mesh.healthy_mean(),
+            };
+            (mesh.name.clone(), summary)
+        })
+        .collect();
+    Ok(TrainSummary {
+        model: "train",
+        ratio: model.overall_ratio(),
+        meshes: indexmap_like::Meshes(meshes),
+        solver: stats,
+        samples,
+        columns: train_channels(p).into_iter().map(|c| c.name).collect(),
+    })
+}
+
+/// Runs a prepared train and keeps every sample's row in memory (tests, Python).
+pub fn simulate_train_recorded(p: &PreparedTrain) -> CaseResult<(TrainSummary, Vec<Vec<f64>>)> {
+    let mut rows = Vec::new();
+    let mut row = Vec::new();
+    let summary = simulate_train_observed(p, |s| -> Result<(), ()> {
+        train_row(p, s, &mut row);
+        rows.push(row.clone());
+        Ok(())
+    })
+    .map_err(|e| e.err().unwrap_or(CaseError::Usage("the run stopped".into())))?;
+    Ok((summary, rows))
+}

@@ -1,0 +1,339 @@
+//! Assembling a train from its elements: rigid shafts merge wheels into coordinates, the
+//! coordinates joined by meshes and flexible shafts must form a tree from the drive (one path
+//! of power to the load), and the nominal speeds and static mesh forces follow from it.
+
+use crate::error::{Error, Result};
+
+use super::super::drive::{Drive, Load};
+use super::super::TorsionalModel;
+use super::{state_capacity, Link, TrainMesh, TrainModel, TrainShaft, MAX_TRAIN_MESHES};
+
+/// A wheel of the train.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainWheelSpec {
+    /// Its name.
+    pub name: String,
+    /// Polar inertia, kg m².
+    pub inertia: f64,
+}
+
+/// A mesh between two wheels (indices into [`TrainSpec::wheels`]), driving first.
+#[derive(Debug, Clone)]
+pub struct TrainMeshSpec {
+    /// Its name.
+    pub name: String,
+    /// Driving and driven wheel.
+    pub wheels: [usize; 2],
+    /// The pair's model (its wheels' inertias there are not used: the train's are).
+    pub pair: TorsionalModel,
+}
+
+/// A shaft joining two wheels that turn together.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainShaftSpec {
+    /// Its name.
+    pub name: String,
+    /// The wheels.
+    pub wheels: [usize; 2],
+    /// Torsional stiffness, N m/rad (None: rigid).
+    pub stiffness: Option<f64>,
+    /// Torsional damping, N m s/rad.
+    pub damping: f64,
+}
+
+/// Everything a train is built from.
+#[derive(Debug, Clone)]
+pub struct TrainSpec {
+    /// The wheels.
+    pub wheels: Vec<TrainWheelSpec>,
+    /// The meshes.
+    pub meshes: Vec<TrainMeshSpec>,
+    /// The shafts.
+    pub shafts: Vec<TrainShaftSpec>,
+    /// The wheel the drive turns.
+    pub drive_wheel: usize,
+    /// The wheel the load brakes.
+    pub load_wheel: usize,
+    /// The drive.
+    pub drive: Drive,
+    /// The load.
+    pub load: Load,
+    /// Nominal speed of the drive wheel, rad/s.
+    pub speed: f64,
+}
+
+fn train_error(element: impl Into<String>, rule: impl Into<String>) -> Error {
+    Error::Train { element: element.into(), rule: rule.into() }
+}
+
+/// Union–find root with path halving.
+fn root(parent: &mut [usize], mut i: usize) -> usize {
+    while parent[i] != i {
+        parent[i] = parent[parent[i]];
+        i = parent[i];
+    }
+    i
+}
+
+/// An edge of the coordinate tree: a mesh or a flexible shaft.
+#[derive(Debug, Clone, Copy)]
+enum Edge {
+    Mesh(usize),
+    Shaft(usize),
+}
+
+impl TrainModel {
+    /// Assembles a train (see the module doc). Errors name the element at fault.
+    pub fn new(spec: TrainSpec) -> Result<TrainModel> {
+        let w = spec.wheels.len();
+        if spec.meshes.is_empty() {
+            return Err(train_error("mesh", "a train needs at least one [[mesh]]"));
+        }
+        if spec.meshes.len() > MAX_TRAIN_MESHES {
+            return Err(train_error(
+                "mesh",
+                format!("{} meshes; at most {MAX_TRAIN_MESHES} are supported", spec.meshes.len()),
+            ));
+        }
+        for wheel in &spec.wheels {
+            if !(wheel.inertia.is_finite() && wheel.inertia > 0.0) {
+                return Err(train_error(
+                    format!("wheel {}", wheel.name),
+                    format!("inertia {} kg m² must be > 0", wheel.inertia),
+                ));
+            }
+        }
+        // Rigid shafts merge wheels into coordinates.
+        let mut parent: Vec<usize> = (0..w).collect();
+        for (i, s) in spec.shafts.iter().enumerate() {
+            let [a, b] = s.wheels;
+            if a == b {
+                return Err(train_error(format!("shaft.{i}.wheels"), "a shaft joins two different wheels"));
+            }
+            if s.stiffness.is_none() {
+                let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+                if ra == rb {
+                    return Err(loop_error(&format!("shaft.{i}"), &spec.shafts[i].name));
+                }
+                parent[rb] = ra;
+            }
+        }
+        let mut coordinate_of = vec![usize::MAX; w];
+        let mut coordinate_names = Vec::new();
+        for i in 0..w {
+            let r = root(&mut parent, i);
+            if coordinate_of[r] == usize::MAX {
+                coordinate_of[r] = coordinate_names.len();
+                coordinate_names.push(spec.wheels[i].name.clone());
+            }
+            coordinate_of[i] = coordinate_of[r];
+        }
+        let n = coordinate_names.len();
+        state_capacity(n)?;
+        let mut inertia = vec![0.0; n];
+        for (i, wheel) in spec.wheels.iter().enumerate() {
+            inertia[coordinate_of[i]] += wheel.inertia;
+        }
+        // The meshes and flexible shafts must join the coordinates into a tree.
+        let mut edges: Vec<Vec<(usize, Edge)>> = vec![Vec::new(); n];
+        let mut tree: Vec<usize> = (0..n).collect();
+        let mut join = |a: usize, b: usize, e: Edge, key: &str, name: &str| -> Result<()> {
+            let (ra, rb) = (root(&mut tree, a), root(&mut tree, b));
+            if ra == rb {
+                return Err(loop_error(key, name));
+            }
+            tree[rb] = ra;
+            edges[a].push((b, e));
+            edges[b].push((a, e));
+            Ok(())
+        };
+        for (m, mesh) in spec.meshes.iter().enumerate() {
+            let [a, b] = mesh.wheels.map(|i| coordinate_of[i]);
+            if a == b {
+                return Err(train_error(
+                    format!("mesh.{m}.wheels"),
+                    "its two wheels turn together (a rigid shaft joins them); a mesh joins wheels on different shafts",
+                ));
+            }
+            join(a, b, Edge::Mesh(m), &format!("mesh.{m}"), &mesh.name)?;
+        }
+        for (i, s) in spec.shafts.iter().enumerate() {
+            if s.stiffness.is_some() {
+                let [a, b] = s.wheels.map(|i| coordinate_of[i]);
+                join(a, b, Edge::Shaft(i), &format!("shaft.{i}"), &s.name)?;
+            }
+        }
+        let drive_coordinate = coordinate_of[spec.drive_wheel];
+        let load_coordinate = coordinate_of[spec.load_wheel];
+        if drive_coordinate == load_coordinate {
+            return Err(train_error(
+                "operating.load_wheel",
+                "the load acts on the shaft the drive turns; name a wheel at the far end of the train",
+            ));
+        }
+        // Walk the tree from the drive: speeds, parents, and which meshes are driven the right way.
+        let mut speed_ratio = vec![f64::NAN; n];
+        let mut towards: Vec<Option<(usize, Edge)>> = vec![None; n];
+        let mut angle_order = vec![drive_coordinate];
+        speed_ratio[drive_coordinate] = 1.0;
+        let mut k = 0;
+        while k < angle_order.len() {
+            let c = angle_order[k];
+            k += 1;
+            for &(next, e) in &edges[c] {
+                if !speed_ratio[next].is_nan() {
+                    continue;
+                }
+                speed_ratio[next] = match e {
+                    Edge::Mesh(m) => {
+                        let mesh = &spec.meshes[m];
+                        if coordinate_of[mesh.wheels[0]] != c {
+                            return Err(train_error(
+                                format!("mesh.{m}.wheels"),
+                                format!(
+                                    "the driving wheel comes first: the power reaches mesh {} through {}; \
+                                     swap the two names",
+                                    mesh.name, spec.wheels[mesh.wheels[1]].name
+                                ),
+                            ));
+                        }
+                        let [ra, rb] = mesh.pair.base_radius;
+                        speed_ratio[c] * ra / rb
+                    }
+                    Edge::Shaft(_) => speed_ratio[c],
+                };
+                towards[next] = Some((c, e));
+                angle_order.push(next);
+            }
+        }
+        if let Some(lost) = speed_ratio.iter().position(|r| r.is_nan()) {
+            return Err(train_error(
+                format!("wheel {}", coordinate_names[lost]),
+                "is not connected to the drive's wheel by meshes and shafts; add the [[mesh]] or [[shaft]] that joins it",
+            ));
+        }
+        // The power path drive → load: every element on it carries the load's power.
+        let nominal_speed = spec.speed;
+        let load_speed = speed_ratio[load_coordinate] * nominal_speed;
+        let power = spec.load.torque(load_speed) * load_speed;
+        let mut on_path_mesh = vec![false; spec.meshes.len()];
+        let mut on_path_shaft = vec![false; spec.shafts.len()];
+        let mut c = load_coordinate;
+        while let Some((prev, e)) = towards[c] {
+            match e {
+                Edge::Mesh(m) => on_path_mesh[m] = true,
+                Edge::Shaft(s) => on_path_shaft[s] = true,
+            }
+            c = prev;
+        }
+        let static_force: Vec<f64> = spec
+            .meshes
+            .iter()
+            .enumerate()
+            .map(|(m, mesh)| {
+                let a = coordinate_of[mesh.wheels[0]];
+                let torque = if on_path_mesh[m] { power / (speed_ratio[a] * nominal_speed) } else { 0.0 };
+                torque / mesh.pair.base_radius[0]
+            })
+            .collect();
+        let meshes: Vec<TrainMesh> = spec
+            .meshes
+            .iter()
+            .map(|m| TrainMesh {
+                name: m.name.clone(),
+                pair: m.pair.clone(),
+                coordinates: m.wheels.map(|i| coordinate_of[i]),
+                wheels: m.wheels.map(|i| spec.wheels[i].name.clone()),
+            })
+            .collect();
+        let mut shafts = Vec::new();
+        let mut shaft_power = Vec::new();
+        for (i, s) in spec.shafts.iter().enumerate() {
+            let Some(k) = s.stiffness else { continue };
+            let [a, b] = s.wheels.map(|i| coordinate_of[i]);
+            // Oriented from the drive's side.
+            let ends = if matches!(towards[b], Some((p, Edge::Shaft(j))) if p == a && j == i) { [a, b] } else { [b, a] };
+            let radius = meshes
+                .iter()
+                .filter_map(|m| {
+                    let at = m.coordinates.iter().position(|c| *c == ends[1])?;
+                    Some(m.pair.base_radius[at])
+                })
+                .fold(0.0, f64::max);
+            shafts.push(TrainShaft { coordinates: ends, stiffness: k, damping: s.damping, radius });
+            shaft_power.push(if on_path_shaft[i] { power } else { 0.0 });
+        }
+        let drive_mesh = meshes.iter().find(|m| m.coordinates[0] == drive_coordinate).unwrap_or(&meshes[0]);
+        let reference_radius = drive_mesh.pair.base_radius[0];
+        let reference_frequency = drive_mesh.pair.natural_frequency();
+        let mut top_frequency = meshes.iter().map(|m| m.pair.natural_frequency()).fold(0.0, f64::max);
+        for s in &shafts {
+            let [a, b] = s.coordinates;
+            let wn = (s.stiffness * (1.0 / inertia[a] + 1.0 / inertia[b])).sqrt();
+            top_frequency = top_frequency.max(wn);
+        }
+        let inverse_inertia = inertia.iter().map(|j| 1.0 / j).collect();
+        let motor = match spec.drive {
+            Drive::Motor { rated_torque, rated_speed, slip } => {
+                let synchronous = rated_speed / (1.0 - slip);
+                Some((synchronous, rated_torque / (synchronous - rated_speed), rigid_body_weights(&inertia, &speed_ratio)))
+            }
+            _ => None,
+        };
+        let shaft_slot: Vec<Option<usize>> = {
+            let mut k = 0;
+            spec.shafts.iter().map(|s| s.stiffness.map(|_| { k += 1; k - 1 })).collect()
+        };
+        let towards = towards
+            .iter()
+            .map(|t| {
+                t.map(|(p, e)| match e {
+                    Edge::Mesh(m) => (p, Link::Mesh(m)),
+                    Edge::Shaft(i) => (p, Link::Shaft(shaft_slot[i].unwrap_or(0))),
+                })
+            })
+            .collect();
+        let model = TrainModel {
+            coordinate_names,
+            wheel_coordinates: coordinate_of,
+            wheel_names: spec.wheels.iter().map(|w| w.name.clone()).collect(),
+            inertia,
+            meshes,
+            shafts,
+            drive: spec.drive,
+            drive_coordinate,
+            load: spec.load,
+            load_coordinate,
+            nominal_speed,
+            speed_ratio,
+            static_force,
+            inverse_inertia,
+            motor,
+            reference_radius,
+            reference_frequency,
+            top_frequency,
+            angle_order,
+            towards,
+            shaft_power,
+        };
+        Ok(model)
+    }
+}
+
+/// The rigid-body speed weights w_i = J_i ρ_i / Σ J_j ρ_j² (ρ_i = ω_i/ω_d): the projection of
+/// the speeds onto the rigid-body mode, the speed a motor behind a coupling sees (see
+/// [`Drive::Motor`]); for a pair this is `drive::rigid_body_speed_weights`.
+pub(crate) fn rigid_body_weights(inertia: &[f64], speed_ratio: &[f64]) -> Vec<f64> {
+    let reflected: f64 = inertia.iter().zip(speed_ratio).map(|(j, r)| j * r * r).sum();
+    inertia.iter().zip(speed_ratio).map(|(j, r)| j * r / reflected).collect()
+}
+
+fn loop_error(key: &str, name: &str) -> Error {
+    train_error(
+        key,
+        format!(
+            "{name} closes a loop: the wheels it joins are already joined by other meshes and shafts; \
+             a train here is a tree (one path between any two shafts): remove it or one of the others"
+        ),
+    )
+}
