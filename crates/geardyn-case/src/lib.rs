@@ -78,5 +78,5 @@ pub use run::{simulate, simulate_observed, simulate_recorded, Recording, Run, Ru
 pub use schema::Case;
 pub use sensor::{SensorRun, SensorSetup, SensorSummary};
 pub use stiffness_report::StiffnessReport;
-pub use train::{prepare_train, PreparedTrain, TrainSummary};
 pub use summary::{Summary, SUMMARY_COLUMNS};
+pub use train::{prepare_train, PreparedTrain, TrainSummary};

@@ -115,7 +115,12 @@ pub(crate) fn check_train(case: &Case) -> CaseResult<Names> {
         }
         if let Some(c) = s.torsional_damping_nm_s_per_rad {
             if !(c.is_finite() && c >= 0.0) {
-                return Err(bad(&format!("shaft.{i}.torsional_damping_nm_s_per_rad"), c, "must be zero or positive", "give N m s/rad"));
+                return Err(bad(
+                    &format!("shaft.{i}.torsional_damping_nm_s_per_rad"),
+                    c,
+                    "must be zero or positive",
+                    "give N m s/rad",
+                ));
             }
         }
     }
@@ -141,8 +146,18 @@ pub(crate) fn check_train(case: &Case) -> CaseResult<Names> {
     }
     let wheel_key = |key: &str, value: &Option<String>| -> CaseResult<String> {
         match value {
-            None => Err(bad(key, "(missing)", "a train names the wheel its drive turns and the one its load brakes", "add e.g. drive_wheel = \"p1\" and load_wheel = \"g2\" to [operating]")),
-            Some(v) if !wheels.contains(v) => Err(bad(key, v, "is not the name of a [[wheel]]", &format!("use one of {}", wheels.join(", ")))),
+            None => Err(bad(
+                key,
+                "(missing)",
+                "a train names the wheel its drive turns and the one its load brakes",
+                "add e.g. drive_wheel = \"p1\" and load_wheel = \"g2\" to [operating]",
+            )),
+            Some(v) if !wheels.contains(v) => Err(bad(
+                key,
+                v,
+                "is not the name of a [[wheel]]",
+                &format!("use one of {}", wheels.join(", ")),
+            )),
             Some(v) => Ok(v.clone()),
         }
     };

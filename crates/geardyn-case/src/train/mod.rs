@@ -16,7 +16,9 @@ use crate::load::LoadedCase;
 use crate::schema::{invalid, Case, DriveName, WheelSection};
 use crate::simulation::{run_options, RunContext};
 
-pub use run::{simulate_train_observed, simulate_train_recorded, train_channels, train_row, MeshSummary, TrainSummary};
+pub use run::{
+    simulate_train_observed, simulate_train_recorded, train_channels, train_row, MeshSummary, TrainSummary,
+};
 
 /// A train case built: the model and its run options.
 #[derive(Debug, Clone)]
@@ -231,9 +233,17 @@ pub fn reject_train(case: &Case) -> CaseResult<()> {
             return Err(bad(key, name, "names are for [[wheel]] entries of a train", "remove the key"));
         }
     }
-    for (key, set) in [("operating.drive_wheel", &case.operating.drive_wheel), ("operating.load_wheel", &case.operating.load_wheel)] {
+    for (key, set) in [
+        ("operating.drive_wheel", &case.operating.drive_wheel),
+        ("operating.load_wheel", &case.operating.load_wheel),
+    ] {
         if let Some(v) = set {
-            return Err(bad(key, v, "names a wheel of a [[wheel]] train; a pair drives its pinion and loads its gear", "remove the key"));
+            return Err(bad(
+                key,
+                v,
+                "names a wheel of a [[wheel]] train; a pair drives its pinion and loads its gear",
+                "remove the key",
+            ));
         }
     }
     Ok(())

@@ -13,7 +13,11 @@ use crate::summary::{DteStats, ForceStats, Running};
 /// The columns of a train's time series, in order.
 pub fn train_channels(p: &PreparedTrain) -> Vec<Channel> {
     let m = &p.model;
-    let mut out = vec![Channel { name: "t_s".into(), unit: "s", description: "time since the start, settling included" }];
+    let mut out = vec![Channel {
+        name: "t_s".into(),
+        unit: "s",
+        description: "time since the start, settling included",
+    }];
     let wheel = |pattern: &str, w: &str| pattern.replace("{w}", w);
     for (pattern, unit, description) in [
         ("theta_{w}_rad", "rad", "wheel angle, in its driven sense"),

@@ -84,7 +84,12 @@ impl Default for MeshMode {
     /// No pairs, drive flanks, an unbounded segment (a placeholder before a mesh's first
     /// segment is entered).
     fn default() -> Self {
-        MeshMode { contact: ContactMode::Drive, segment: Segment::UNBOUNDED, len: 0, pairs: Default::default() }
+        MeshMode {
+            contact: ContactMode::Drive,
+            segment: Segment::UNBOUNDED,
+            len: 0,
+            pairs: Default::default(),
+        }
     }
 }
 

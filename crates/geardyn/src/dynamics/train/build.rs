@@ -252,7 +252,11 @@ impl TrainModel {
             let Some(k) = s.stiffness else { continue };
             let [a, b] = s.wheels.map(|i| coordinate_of[i]);
             // Oriented from the drive's side.
-            let ends = if matches!(towards[b], Some((p, Edge::Shaft(j))) if p == a && j == i) { [a, b] } else { [b, a] };
+            let ends = if matches!(towards[b], Some((p, Edge::Shaft(j))) if p == a && j == i) {
+                [a, b]
+            } else {
+                [b, a]
+            };
             let radius = meshes
                 .iter()
                 .filter_map(|m| {
@@ -276,13 +280,25 @@ impl TrainModel {
         let motor = match spec.drive {
             Drive::Motor { rated_torque, rated_speed, slip } => {
                 let synchronous = rated_speed / (1.0 - slip);
-                Some((synchronous, rated_torque / (synchronous - rated_speed), rigid_body_weights(&inertia, &speed_ratio)))
+                Some((
+                    synchronous,
+                    rated_torque / (synchronous - rated_speed),
+                    rigid_body_weights(&inertia, &speed_ratio),
+                ))
             }
             _ => None,
         };
         let shaft_slot: Vec<Option<usize>> = {
             let mut k = 0;
-            spec.shafts.iter().map(|s| s.stiffness.map(|_| { k += 1; k - 1 })).collect()
+            spec.shafts
+                .iter()
+                .map(|s| {
+                    s.stiffness.map(|_| {
+                        k += 1;
+                        k - 1
+                    })
+                })
+                .collect()
         };
         let towards = towards
             .iter()

@@ -85,7 +85,9 @@ impl TrainModel {
             if !(lambda.is_finite() && lambda > 0.0) {
                 return Err(Error::Train {
                     element: "modes".into(),
-                    rule: format!("the linear model has a non-positive eigenvalue {lambda:.3e}; check the stiffnesses"),
+                    rule: format!(
+                        "the linear model has a non-positive eigenvalue {lambda:.3e}; check the stiffnesses"
+                    ),
                 });
             }
             let mut phi = vec![0.0; n];

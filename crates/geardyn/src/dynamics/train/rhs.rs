@@ -83,7 +83,13 @@ impl TrainModel {
     /// The accelerations of every coordinate into `dy[n..2n]` (a prescribed drive speed holds
     /// its coordinate's at 0).
     #[inline(always)]
-    pub(crate) fn accelerations(&self, y: &[f64], mode: &TrainMode, dy: &mut [f64], meshes: &mut [MeshForces; MAX_TRAIN_MESHES]) -> (f64, f64) {
+    pub(crate) fn accelerations(
+        &self,
+        y: &[f64],
+        mode: &TrainMode,
+        dy: &mut [f64],
+        meshes: &mut [MeshForces; MAX_TRAIN_MESHES],
+    ) -> (f64, f64) {
         let n = self.coordinate_count();
         let (head, tail) = dy.split_at_mut(n);
         let torques = self.torques(y, mode, head, meshes);
@@ -164,7 +170,13 @@ impl<const N: usize> EventSystem<N> for TrainModel {
                 best = Some((time, l));
             }
         }
-        best.map(|(_, l)| l).unwrap_or(Landing { angle: 0.0, end: f64::INFINITY, rate: 1.0, accel: 0.0, tolerance: 0.0 })
+        best.map(|(_, l)| l).unwrap_or(Landing {
+            angle: 0.0,
+            end: f64::INFINITY,
+            rate: 1.0,
+            accel: 0.0,
+            tolerance: 0.0,
+        })
     }
 
     fn initial_mode(&self, _t: f64, y: &[f64; N]) -> TrainMode {
@@ -209,7 +221,8 @@ impl<const N: usize> EventSystem<N> for TrainModel {
             let [a, b] = mesh.coordinates;
             let [ra, rb] = mesh.pair.base_radius;
             let wm = mesh.pair.coefficients.natural_frequency;
-            let vib = |y: &[f64; N]| (ra * y[a] - rb * y[b]).abs().max((ra * y[n + a] - rb * y[n + b]).abs() / wm);
+            let vib =
+                |y: &[f64; N]| (ra * y[a] - rb * y[b]).abs().max((ra * y[n + a] - rb * y[n + b]).abs() / wm);
             let w_vib = atol + rtol * vib(y0).max(vib(y1));
             pos += ((ra * err[a] - rb * err[b]) / w_vib).powi(2);
             vel += ((ra * err[n + a] - rb * err[n + b]) / wm / w_vib).powi(2);
@@ -218,7 +231,9 @@ impl<const N: usize> EventSystem<N> for TrainModel {
         for s in &self.shafts {
             let [i, j] = s.coordinates;
             let ws = (s.stiffness * (self.inverse_inertia[i] + self.inverse_inertia[j])).sqrt();
-            let vib = |y: &[f64; N]| (s.radius * (y[i] - y[j])).abs().max((s.radius * (y[n + i] - y[n + j])).abs() / ws);
+            let vib = |y: &[f64; N]| {
+                (s.radius * (y[i] - y[j])).abs().max((s.radius * (y[n + i] - y[n + j])).abs() / ws)
+            };
             let w_vib = atol + rtol * vib(y0).max(vib(y1));
             pos += (s.radius * (err[i] - err[j]) / w_vib).powi(2);
             vel += (s.radius * (err[n + i] - err[n + j]) / ws / w_vib).powi(2);

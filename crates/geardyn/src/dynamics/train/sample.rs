@@ -94,13 +94,15 @@ impl TrainModel {
         out.acceleration.clear();
         out.acceleration.extend_from_slice(&dy[n..2 * n]);
         out.meshes.clear();
-        out.meshes.extend(meshes[..self.meshes.len()].iter().zip(&mode.meshes).map(|(f, m)| TrainMeshState {
-            dte: f.dte,
-            dte_rate: f.dte_rate,
-            stiffness: f.pairs.stiffness,
-            mesh_force: f.pairs.mesh_force,
-            pairs: m.len,
-            friction_torque: f.pairs.friction_torque,
+        out.meshes.extend(meshes[..self.meshes.len()].iter().zip(&mode.meshes).map(|(f, m)| {
+            TrainMeshState {
+                dte: f.dte,
+                dte_rate: f.dte_rate,
+                stiffness: f.pairs.stiffness,
+                mesh_force: f.pairs.mesh_force,
+                pairs: m.len,
+                friction_torque: f.pairs.friction_torque,
+            }
         }));
         out.drive_torque = drive;
         out.load_torque = load;

@@ -1,0 +1,204 @@
+//! Gear trains (SPEC §5.5, issue 24): the assembly against things that know the answer — the
+//! pair it generalises, static deflections F/k with the torque carried through the ratio, an
+//! eigen-solution written here, a fault that shows in its own mesh — and the keyed errors of a
+//! train that does not assemble.
+
+use std::path::PathBuf;
+
+use geardyn_case::train::{prepare_train, simulate_train_recorded, train_channels, PreparedTrain};
+use geardyn_case::{CaseError, LoadedCase};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn example(sets: &[&str]) -> LoadedCase {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    LoadedCase::from_file(root().join("examples/two-stage.toml"), &sets).unwrap()
+}
+
+fn train(text: &str, sets: &[&str]) -> Result<PreparedTrain, CaseError> {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let loaded = LoadedCase::from_toml(text, root().join("examples/by-hand.toml"), &sets)?;
+    prepare_train(&loaded)
+}
+
+fn column(p: &PreparedTrain, rows: &[Vec<f64>], name: &str) -> Vec<f64> {
+    let i =
+        train_channels(p).iter().position(|c| c.name == name).unwrap_or_else(|| panic!("no column {name}"));
+    rows.iter().map(|r| r[i]).collect()
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
+/// The seed pair (examples/paper.toml) written as a train of two wheels and one mesh.
+const PAIR_AS_TRAIN: &str = r#"
+[[wheel]]
+name = "p"
+teeth = 19
+face_width_mm = 20.0
+density_kg_m3 = 7800.0
+[[wheel]]
+name = "g"
+teeth = 34
+face_width_mm = 20.0
+density_kg_m3 = 7800.0
+[[mesh]]
+name = "m"
+wheels = ["p", "g"]
+module_mm = 4.0
+[operating]
+drive_wheel = "p"
+load_wheel = "g"
+speed_rpm = 1200.0
+torque_nm = 130.0
+drive = "motor"
+[stiffness]
+model = "rectangular"
+mean_n_per_m = 4.621106e8
+tooth_form = "classic"
+[damping]
+ratio = 0.08
+[simulation]
+revolutions = 2.0
+settle_revolutions = 2.0
+sample_rate_hz = 100000.0
+"#;
+
+#[test]
+fn a_train_of_one_mesh_is_the_pair() {
+    let train_case = train(PAIR_AS_TRAIN, &[]).unwrap();
+    let (_, rows) = simulate_train_recorded(&train_case).unwrap();
+    let dte_train = column(&train_case, &rows, "dte_m_m");
+    let pair =
+        LoadedCase::from_file(root().join("examples/paper.toml"), &["simulation.revolutions=2".to_string()])
+            .unwrap();
+    let (_, recording) = geardyn_case::simulate_recorded(&geardyn_case::prepare(&pair).unwrap()).unwrap();
+    let dte_pair = recording.get("dte_m").unwrap().to_vec();
+    assert_eq!(dte_train.len(), dte_pair.len());
+    let p2p =
+        dte_pair.iter().cloned().fold(f64::MIN, f64::max) - dte_pair.iter().cloned().fold(f64::MAX, f64::min);
+    let worst = dte_train.iter().zip(&dte_pair).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    // Same physics, independent assembly: agreement to the solver's tolerance.
+    assert!(worst < 1e-4 * p2p, "train vs pair DTE differ by {worst:e} m (p-p {p2p:e})");
+}
+
+#[test]
+fn each_mesh_deflects_by_its_static_force_over_its_stiffness() {
+    let p = prepare_train(&example(&["shaft.0.torsional_stiffness_nm_per_rad=1e7"])).unwrap();
+    let (summary, rows) = simulate_train_recorded(&p).unwrap();
+    assert!((summary.ratio - 6.0).abs() < 1e-12, "ratio {}", summary.ratio);
+    // Torque through the ratio: 50 N m on p1 (rb = 37.5 cos 20° mm), 100 N m on p2 (rb = 40 cos 20° mm).
+    let cos = 20f64.to_radians().cos();
+    for (mesh, torque, rb) in [("s1", 50.0, 0.0375 * cos), ("s2", 100.0, 0.040 * cos)] {
+        let force = torque / rb;
+        let k = column(&p, &rows, &format!("k_{mesh}_n_per_m"));
+        let dte = column(&p, &rows, &format!("dte_{mesh}_m"));
+        let quasi_static: Vec<f64> = k.iter().map(|k| force / k).collect();
+        let (measured, expected) = (mean(&dte), mean(&quasi_static));
+        assert!(
+            (measured - expected).abs() < 0.02 * expected,
+            "{mesh}: mean DTE {measured:e} m, F/k {expected:e} m"
+        );
+        let f = column(&p, &rows, &format!("mesh_force_{mesh}_n"));
+        assert!(
+            (mean(&f) - force).abs() < 0.01 * force,
+            "{mesh}: mean force {} N, static {force} N",
+            mean(&f)
+        );
+    }
+}
+
+#[test]
+fn the_modes_of_a_rigid_shaft_train_are_the_eigenvalues_written_here() {
+    // The example with its intermediate shaft rigid (the stiffness key left out).
+    let text = std::fs::read_to_string(root().join("examples/two-stage.toml")).unwrap();
+    let p = train(&text.replace("torsional_stiffness_nm_per_rad = 2.0e5", ""), &[]).unwrap();
+    let m = &p.model;
+    assert_eq!(m.coordinate_count(), 3, "p1, g1+p2, g2");
+    let modes = m.modes().unwrap();
+    assert_eq!(modes.natural_frequencies_hz.len(), 2);
+    // J θ̈ + K θ = 0 by hand: coordinates (p1, g1+p2, g2), meshes k1 along (r1, −r2, 0) and
+    // k2 along (0, r3, −r4). det(K − λJ) = −λ J1 J2 J3 (λ² − b λ + c) with the rigid mode λ = 0
+    // taken out: b = Σ K_ii/J_i, c = Σ_{i<j} (K_ii K_jj − K_ij²)/(J_i J_j).
+    let (k1, k2) = (m.meshes[0].pair.mesh.healthy_mean(), m.meshes[1].pair.mesh.healthy_mean());
+    let [r1, r2] = m.meshes[0].pair.base_radius;
+    let [r3, r4] = m.meshes[1].pair.base_radius;
+    let j = &m.inertia;
+    let kk = [
+        [k1 * r1 * r1, -k1 * r1 * r2, 0.0],
+        [-k1 * r1 * r2, k1 * r2 * r2 + k2 * r3 * r3, -k2 * r3 * r4],
+        [0.0, -k2 * r3 * r4, k2 * r4 * r4],
+    ];
+    let b: f64 = (0..3).map(|i| kk[i][i] / j[i]).sum();
+    let mut c = 0.0;
+    for i in 0..3 {
+        for l in i + 1..3 {
+            c += (kk[i][i] * kk[l][l] - kk[i][l] * kk[i][l]) / (j[i] * j[l]);
+        }
+    }
+    let disc = (b * b - 4.0 * c).sqrt();
+    let expected = [(b - disc) / 2.0, (b + disc) / 2.0].map(|l: f64| l.sqrt() / std::f64::consts::TAU);
+    for (got, want) in modes.natural_frequencies_hz.iter().zip(expected) {
+        assert!((got - want).abs() < 1e-9 * want, "mode at {got} Hz, by hand {want} Hz");
+    }
+    for f in &modes.mesh_strain_energy_fraction {
+        assert!((f - 1.0).abs() < 1e-9, "all strain energy is in the meshes: {f}");
+    }
+}
+
+#[test]
+fn a_fault_on_a_wheel_shows_in_its_own_mesh() {
+    let healthy = prepare_train(&example(&[])).unwrap();
+    // The example's commented-out fault: a root crack on p2.
+    let text = std::fs::read_to_string(root().join("examples/two-stage.toml")).unwrap();
+    let (head, fault) = text.split_at(text.find("# [[fault]]").unwrap());
+    let text = format!("{head}{}", fault.replace("# ", ""));
+    let faulty = train(&text, &[]).unwrap();
+    let (_, h) = simulate_train_recorded(&healthy).unwrap();
+    let (_, f) = simulate_train_recorded(&faulty).unwrap();
+    let min = |v: Vec<f64>| v.into_iter().fold(f64::MAX, f64::min);
+    let (k1h, k1f) = (min(column(&healthy, &h, "k_s1_n_per_m")), min(column(&faulty, &f, "k_s1_n_per_m")));
+    let (k2h, k2f) = (min(column(&healthy, &h, "k_s2_n_per_m")), min(column(&faulty, &f, "k_s2_n_per_m")));
+    // The minimum over the samples moves with the sampled angles only (the trajectory changes).
+    assert!((k1h - k1f).abs() < 1e-4 * k1h, "s1 untouched: {k1h} vs {k1f}");
+    assert!(k2f < 0.99 * k2h, "the crack on p2 lowers s2's stiffness: {k2h} → {k2f}");
+}
+
+fn error_key(text: &str, sets: &[&str]) -> String {
+    match train(text, sets) {
+        Err(CaseError::Invalid(k)) => {
+            assert!(!k.rule.is_empty() && !k.fix.is_empty(), "{k:?}");
+            k.key
+        }
+        other => panic!("expected a keyed error, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_train_that_does_not_assemble_is_a_keyed_error() {
+    let text = std::fs::read_to_string(root().join("examples/two-stage.toml")).unwrap();
+    assert_eq!(error_key(&text, &["mesh.1.wheels=[\"p2\", \"g9\"]"]), "mesh.1.wheels");
+    assert_eq!(error_key(&text, &["mesh.1.wheels=[\"g2\", \"p2\"]"]), "mesh.1.wheels");
+    assert_eq!(error_key(&text, &["mesh.0.center_distance_mm=110"]), "mesh.0.center_distance_mm");
+    assert_eq!(error_key(&text, &["operating.load_wheel=\"p1\""]), "operating.load_wheel");
+    assert_eq!(error_key(&text, &["operating.drive_wheel=\"x\""]), "operating.drive_wheel");
+    assert_eq!(error_key(&text, &["wheel.1.teeth=-3"]), "wheel.1.teeth");
+    assert_eq!(error_key(&text, &["mesh.1.module_mm=0"]), "mesh.1.module_mm");
+    let idle = text.replace(
+        "[[mesh]]\nname = \"s2\"",
+        "[[wheel]]\nname = \"idle\"\nteeth = 30\nface_width_mm = 10.0\n[[mesh]]\nname = \"s2\"",
+    );
+    assert_eq!(error_key(&idle, &[]), "wheel.4.name");
+    // A second rigid shaft joining p1 to g1 closes a loop through mesh s1.
+    let looped = format!("{text}\n[[shaft]]\nname = \"bad\"\nwheels = [\"p1\", \"g1\"]\ntorsional_stiffness_nm_per_rad = 1e5\n");
+    assert_eq!(error_key(&looped, &[]), "shaft.1");
+    let pair_keys = format!("{text}\n[pair]\nmodule_mm = 3.0\n");
+    assert_eq!(error_key(&pair_keys, &[]), "pair");
+    assert_eq!(
+        error_key(&text, &["friction.model=\"coulomb\"", "friction.coefficient=0.05"]),
+        "friction.smoothing_velocity_m_s"
+    );
+}
