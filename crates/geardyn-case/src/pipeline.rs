@@ -43,7 +43,6 @@ pub struct Prepared {
 
 /// Builds geometry, stiffness, model and run options of a case.
 pub fn prepare(loaded: &LoadedCase) -> CaseResult<Prepared> {
-    crate::train::reject_train(&loaded.case)?;
     let geometry = build_geometry(loaded)?;
     prepare_with(loaded, geometry)
 }
@@ -56,7 +55,6 @@ pub fn prepare_with(loaded: &LoadedCase, geometry: Geometry) -> CaseResult<Prepa
 /// [`prepare`], taking the mesh stiffness from `cache` when a case of the same geometry and
 /// stiffness options was prepared before (the same [`Prepared`], bit for bit).
 pub fn prepare_cached(loaded: &LoadedCase, cache: &StiffnessCache) -> CaseResult<Prepared> {
-    crate::train::reject_train(&loaded.case)?;
     let geometry = build_geometry(loaded)?;
     prepare_from(loaded, geometry, Some(cache))
 }

@@ -90,6 +90,9 @@ fn each_mesh_deflects_by_its_static_force_over_its_stiffness() {
     let p = prepare_train(&example(&["shaft.0.torsional_stiffness_nm_per_rad=1e7"])).unwrap();
     let (summary, rows) = simulate_train_recorded(&p).unwrap();
     assert!((summary.ratio - 6.0).abs() < 1e-12, "ratio {}", summary.ratio);
+    // Mesh frequencies z n: 25 × 1500/60 = 625 Hz, then 20 × 750/60 = 250 Hz.
+    let f: Vec<f64> = summary.meshes.0.iter().map(|(_, m)| m.mesh_frequency_hz).collect();
+    assert!((f[0] - 625.0).abs() < 1e-9 && (f[1] - 250.0).abs() < 1e-9, "mesh frequencies {f:?}");
     // Torque through the ratio: 50 N m on p1 (rb = 37.5 cos 20° mm), 100 N m on p2 (rb = 40 cos 20° mm).
     let cos = 20f64.to_radians().cos();
     for (mesh, torque, rb) in [("s1", 50.0, 0.0375 * cos), ("s2", 100.0, 0.040 * cos)] {

@@ -35,7 +35,15 @@ fn every_example_loads_and_meshes() {
     for name in example_files() {
         let path = format!("examples/{name}");
         let j: serde_json::Value = serde_json::from_str(&ok(&["geometry", &path, "--json"])).unwrap();
-        assert!(j["contact_ratio"].as_f64().unwrap() >= 1.0, "{name}");
+        match j["meshes"].as_object() {
+            // A gear train (SPEC §5.5): every mesh meshes.
+            Some(meshes) => {
+                for (mesh, g) in meshes {
+                    assert!(g["contact_ratio"].as_f64().unwrap() >= 1.0, "{name} mesh {mesh}");
+                }
+            }
+            None => assert!(j["contact_ratio"].as_f64().unwrap() >= 1.0, "{name}"),
+        }
     }
 }
 

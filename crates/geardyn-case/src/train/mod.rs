@@ -13,7 +13,7 @@ use geardyn::Geometry;
 
 use crate::error::{CaseError, CaseResult, InvalidKey};
 use crate::load::LoadedCase;
-use crate::schema::{invalid, Case, DriveName, WheelSection};
+use crate::schema::{invalid, Case, DriveName, OperatingSection, WheelSection};
 use crate::simulation::{run_options, RunContext};
 
 pub use run::{
@@ -38,13 +38,14 @@ pub fn prepare_train(loaded: &LoadedCase) -> CaseResult<PreparedTrain> {
     let case = &loaded.case;
     let names = check::check_train(case)?;
     let index = |name: &str| names.wheels.iter().position(|w| w == name).unwrap_or(0);
+    let operating = mesh_operating(case, &names)?;
     let mut meshes = Vec::new();
     let mut geometries = Vec::new();
     let mut inertia: Vec<Option<f64>> = vec![None; case.wheels.len()];
     for (m, entry) in case.meshes.iter().enumerate() {
         let [a, b] = [index(&entry.wheels[0]), index(&entry.wheels[1])];
-        let pair_case = pair_case(case, m, [a, b]);
-        let sub = LoadedCase { case: pair_case, path: loaded.path.clone() };
+        let sub =
+            LoadedCase { case: pair_case(case, m, [a, b], operating[m].clone()), path: loaded.path.clone() };
         let prepared = crate::pipeline::prepare(&sub).map_err(|e| readdress(e, case, m, [a, b]))?;
         check::check_center_distance(entry, m, &prepared.geometry)?;
         for (k, w) in [a, b].into_iter().enumerate() {
@@ -73,7 +74,10 @@ pub fn prepare_train(loaded: &LoadedCase) -> CaseResult<PreparedTrain> {
     let op = &case.operating;
     let (drive_wheel, load_wheel) = (index(names.drive.as_str()), index(names.load.as_str()));
     // The drive of the first pair: the top-level [operating] keys, checked there.
-    let first = crate::dynamics::dynamics_options(&pair_case(case, 0, meshes[0].wheels), &geometries[0])?;
+    let first = crate::dynamics::dynamics_options(
+        &pair_case(case, 0, meshes[0].wheels, drive_operating(case)),
+        &geometries[0],
+    )?;
     let mut spec = TrainSpec {
         wheels,
         meshes,
@@ -124,8 +128,8 @@ fn train_error(e: geardyn::Error) -> CaseError {
 
 /// The pair case of mesh m with wheels `[a, b]`: its `[pair]` keys, the two wheels as pinion
 /// and gear, the mesh's (or the top-level) stiffness, damping and friction, the faults on its
-/// two wheels, the top-level operating point (its drive only is read from it).
-fn pair_case(case: &Case, m: usize, [a, b]: [usize; 2]) -> Case {
+/// two wheels, and `operating` (the mesh's own, [`mesh_operating`]).
+fn pair_case(case: &Case, m: usize, [a, b]: [usize; 2], operating: OperatingSection) -> Case {
     let entry = &case.meshes[m];
     let wheel = |i: usize| WheelSection { name: None, ..case.wheels[i].clone() };
     let names = [case.wheels[a].name.clone(), case.wheels[b].name.clone()];
@@ -140,9 +144,6 @@ fn pair_case(case: &Case, m: usize, [a, b]: [usize; 2]) -> Case {
             Some(crate::schema::FaultSection { wheel: role.into(), ..f.clone() })
         })
         .collect();
-    let mut operating = case.operating.clone();
-    operating.drive_wheel = None;
-    operating.load_wheel = None;
     Case {
         description: None,
         pair: entry.pair(),
@@ -224,8 +225,8 @@ pub fn reject_train(case: &Case) -> CaseResult<()> {
         return Err(bad(
             if case.wheels.is_empty() { "mesh" } else { "wheel" },
             "(a gear train)",
-            "this command works on one pair; a gear train runs with `geardyn simulate` and `geardyn modes`",
-            "give a pair case ([pair], [pinion], [gear]), or run simulate/modes",
+            "this command works on one pair; a gear train runs with simulate, modes, geometry, stiffness and friction",
+            "give a pair case ([pair], [pinion], [gear]), or one of those commands",
         ));
     }
     for (key, wheel) in [("pinion.name", &case.pinion), ("gear.name", &case.gear)] {
@@ -247,4 +248,149 @@ pub fn reject_train(case: &Case) -> CaseResult<()> {
         }
     }
     Ok(())
+}
+
+/// `geardyn modes --json` of a train: the modes of the whole train with each mesh's mean
+/// stiffness, and each mesh's frequency at the case's speed (for the interference diagram).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct TrainModesReport {
+    /// "train".
+    pub model: &'static str,
+    /// Drive-wheel speed of the case, rpm.
+    pub drive_speed_rpm: f64,
+    /// The drive wheel.
+    pub drive_wheel: String,
+    /// Each mesh's name, frequency at the case's speed (Hz) and its harmonics per drive
+    /// revolution (z_a ω_a/ω_d: the slope of its line in the interference diagram).
+    pub meshes: Vec<TrainMeshLine>,
+    /// The modes.
+    #[serde(flatten)]
+    pub modes: geardyn::dynamics::train::TrainModes,
+}
+
+/// One mesh in [`TrainModesReport`].
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct TrainMeshLine {
+    /// The mesh's name.
+    pub name: String,
+    /// Mesh frequency at the case's speed, Hz.
+    pub mesh_frequency_hz: f64,
+    /// Mesh cycles per drive-wheel revolution.
+    pub orders_per_drive_revolution: f64,
+}
+
+/// The modes of a train case (`geardyn modes`); `--angle-deg` is a pair option.
+pub fn train_modes_report(loaded: &LoadedCase, angle_deg: Option<f64>) -> CaseResult<TrainModesReport> {
+    if let Some(a) = angle_deg {
+        return Err(bad(
+            "--angle-deg",
+            a,
+            "a train's modes take each mesh's mean stiffness (the meshes' angles differ)",
+            "leave out --angle-deg",
+        ));
+    }
+    let p = prepare_train(loaded)?;
+    let m = &p.model;
+    let modes = m.modes().map_err(train_error)?;
+    let meshes = (0..m.meshes.len())
+        .map(|i| TrainMeshLine {
+            name: m.meshes[i].name.clone(),
+            mesh_frequency_hz: m.mesh_frequency(i),
+            orders_per_drive_revolution: m.mesh_frequency(i) / (m.nominal_speed / std::f64::consts::TAU),
+        })
+        .collect();
+    Ok(TrainModesReport {
+        model: "train",
+        drive_speed_rpm: m.nominal_speed * 60.0 / std::f64::consts::TAU,
+        drive_wheel: m.coordinate_names[m.drive_coordinate].clone(),
+        meshes,
+        modes,
+    })
+}
+
+/// A pair report of every mesh of a train (`geometry`, `stiffness`, `friction` on a train):
+/// `report` run on each mesh's pair case, its errors in the train's keys; (mesh name, report)
+/// in mesh order.
+pub fn per_mesh<T>(
+    loaded: &LoadedCase,
+    report: impl Fn(&LoadedCase) -> CaseResult<T>,
+) -> CaseResult<Vec<(String, T)>> {
+    let case = &loaded.case;
+    let names = check::check_train(case)?;
+    let index = |name: &str| names.wheels.iter().position(|w| w == name).unwrap_or(0);
+    let operating = mesh_operating(case, &names)?;
+    let mut out = Vec::new();
+    for (m, entry) in case.meshes.iter().enumerate() {
+        let wheels = [index(&entry.wheels[0]), index(&entry.wheels[1])];
+        let sub =
+            LoadedCase { case: pair_case(case, m, wheels, operating[m].clone()), path: loaded.path.clone() };
+        let r = report(&sub).map_err(|e| readdress(e, case, m, wheels))?;
+        out.push((names.meshes[m].clone(), r));
+    }
+    Ok(out)
+}
+
+/// Per-mesh reports as one JSON object: `{"model": "train", "meshes": {name: report, …}}`.
+pub fn per_mesh_json<T: serde::Serialize>(reports: &[(String, T)]) -> serde_json::Value {
+    let meshes: serde_json::Map<String, serde_json::Value> = reports
+        .iter()
+        .map(|(n, r)| (n.clone(), serde_json::to_value(r).unwrap_or(serde_json::Value::Null)))
+        .collect();
+    serde_json::json!({ "model": "train", "meshes": meshes })
+}
+
+/// The top-level `[operating]` without the train's keys (the drive of the train).
+fn drive_operating(case: &Case) -> OperatingSection {
+    OperatingSection { drive_wheel: None, load_wheel: None, ..case.operating.clone() }
+}
+
+/// Each mesh's own operating point for its pair case: its driving wheel's nominal speed and
+/// torque (the drive's power through the lossless train, by tooth ratios; 0 N m off the path
+/// from the drive to the load), the drive of the top level, the load balancing it.
+fn mesh_operating(case: &Case, names: &check::Names) -> CaseResult<Vec<OperatingSection>> {
+    let index = |name: &str| names.wheels.iter().position(|w| w == name).unwrap_or(0);
+    let teeth = |i: usize| case.wheels[i].teeth.unwrap_or(1).max(1) as f64;
+    let n = case.wheels.len();
+    let mut speed = vec![f64::NAN; n];
+    let mut from: Vec<Option<usize>> = vec![None; n];
+    let top = drive_operating(case);
+    let drive_rpm = case.pinion_speed().map(|w| w * 60.0 / std::f64::consts::TAU).unwrap_or(f64::NAN);
+    speed[index(&names.drive)] = drive_rpm;
+    let links: Vec<(usize, usize, f64)> = case
+        .meshes
+        .iter()
+        .map(|m| (index(&m.wheels[0]), index(&m.wheels[1]), 0.0))
+        .chain(case.shafts.iter().map(|s| (index(&s.wheels[0]), index(&s.wheels[1]), 1.0)))
+        .collect();
+    for _ in 0..n {
+        for &(a, b, shaft) in &links {
+            let ratio = if shaft == 1.0 { 1.0 } else { teeth(a) / teeth(b) };
+            if !speed[a].is_nan() && speed[b].is_nan() {
+                (speed[b], from[b]) = (speed[a] * ratio, Some(a));
+            } else if shaft == 1.0 && !speed[b].is_nan() && speed[a].is_nan() {
+                (speed[a], from[a]) = (speed[b], Some(b));
+            }
+        }
+    }
+    let mut on_path = vec![false; n];
+    let mut w = Some(index(&names.load));
+    while let Some(i) = w {
+        on_path[i] = true;
+        w = from[i];
+    }
+    let power = top.torque_nm.unwrap_or(0.0) * drive_rpm;
+    Ok(case
+        .meshes
+        .iter()
+        .map(|m| {
+            let (a, b) = (index(&m.wheels[0]), index(&m.wheels[1]));
+            let loaded = on_path[a] && on_path[b];
+            OperatingSection {
+                speed_rpm: Some(speed[a]),
+                torque_nm: Some(if loaded { power / speed[a] } else { 0.0 }),
+                load_torque_nm: None,
+                ..top.clone()
+            }
+        })
+        .collect())
 }

@@ -30,6 +30,9 @@ pub struct Outputs<'a> {
 /// Runs the command.
 pub fn run(path: &Path, overrides: &[String], outputs: Outputs<'_>) -> CliResult<()> {
     let loaded = geardyn_case::load::load_case(path, overrides)?;
+    if loaded.case.is_train() {
+        return train(path, &loaded, &outputs);
+    }
     let FrictionAnalysis { geometry, curve, report, operating } = friction_analysis(&loaded)?;
     if let Some(out) = outputs.out {
         write_atomic(out, csv(&curve, operating.pinion_speed).as_bytes())?;
@@ -247,4 +250,26 @@ fn to_text(r: &FrictionReport) -> String {
         }
     );
     out
+}
+
+/// `friction` of a gear train: each mesh's report at its own speed and torque.
+fn train(path: &Path, loaded: &geardyn_case::LoadedCase, outputs: &Outputs<'_>) -> CliResult<()> {
+    if outputs.out.is_some() || outputs.plot.is_some() {
+        return Err(crate::error::CliError::from(geardyn_case::CaseError::Usage(
+            "--out and --plot write one mesh's engagement: for a gear train use --json, which reports every mesh".into(),
+        )));
+    }
+    let reports = geardyn_case::train::per_mesh(loaded, |sub| Ok(friction_analysis(sub)?.report))?;
+    if outputs.json {
+        let text = serde_json::to_string_pretty(&geardyn_case::train::per_mesh_json(&reports))
+            .expect("a report of finite numbers serialises");
+        print_stdout(&format!("{text}\n"));
+    } else {
+        let mut text = format!("geardyn friction — {} (gear train)\n", path.display());
+        for (name, r) in &reports {
+            text.push_str(&format!("\nmesh {name}\n{}", to_text(r)));
+        }
+        print_stdout(&text);
+    }
+    Ok(())
 }

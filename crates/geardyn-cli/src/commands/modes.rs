@@ -22,6 +22,9 @@ pub fn run(
     plot: Option<&Path>,
 ) -> CliResult<()> {
     let loaded = geardyn_case::load::load_case(path, overrides)?;
+    if loaded.case.is_train() {
+        return train_modes(path, &loaded, json, angle_deg, plot);
+    }
     let report = modes_report(&loaded, angle_deg)?;
     if json {
         let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");
@@ -92,6 +95,95 @@ fn interference_diagram(r: &ModesReport) -> Figure {
         title: format!("Interference diagram ({} model)", r.model),
         panels: vec![Panel {
             x_label: "pinion speed (rpm)".into(),
+            y_label: "frequency (Hz)".into(),
+            series,
+            x_range: Some((0.0, top)),
+            y_range: Some((0.0, y_top)),
+            ..Panel::default()
+        }],
+        size: Some((1200, 700)),
+    }
+}
+
+/// `modes` of a gear train: the table or JSON, and the interference diagram with every mesh's
+/// harmonics against the drive-wheel speed.
+fn train_modes(
+    path: &Path,
+    loaded: &geardyn_case::LoadedCase,
+    json: bool,
+    angle_deg: Option<f64>,
+    plot: Option<&Path>,
+) -> CliResult<()> {
+    let r = geardyn_case::train::train_modes_report(loaded, angle_deg)?;
+    if json {
+        let text = serde_json::to_string_pretty(&r).expect("a report of finite numbers serialises");
+        print_stdout(&format!("{text}\n"));
+    } else {
+        let m = &r.modes;
+        let mut out = format!(
+            "geardyn modes — {} (gear train, drive {} at {:.0} rpm)\n",
+            path.display(),
+            r.drive_wheel,
+            r.drive_speed_rpm
+        );
+        for line in &r.meshes {
+            out.push_str(&format!(
+                "mesh {}: {:.1} Hz ({:.3} per drive revolution)\n",
+                line.name, line.mesh_frequency_hz, line.orders_per_drive_revolution
+            ));
+        }
+        out.push_str(&format!(
+            "\n{:>4} {:>12} {:>8}  shape ({})\n",
+            "mode",
+            "f (Hz)",
+            "mesh E",
+            m.dof_names.join(", ")
+        ));
+        for (i, f) in m.natural_frequencies_hz.iter().enumerate() {
+            let shape: Vec<String> = m.mode_shapes[i].iter().map(|v| format!("{v:+.3}")).collect();
+            out.push_str(&format!(
+                "{:>4} {:>12.2} {:>8.3}  {}\n",
+                i + 1,
+                f,
+                m.mesh_strain_energy_fraction[i],
+                shape.join(" ")
+            ));
+        }
+        print_stdout(&out);
+    }
+    if let Some(p) = plot {
+        save(&train_interference_diagram(&r), p)?;
+    }
+    Ok(())
+}
+
+/// Each mesh's harmonics n·f_m against the drive speed, and the natural frequencies.
+fn train_interference_diagram(r: &geardyn_case::train::TrainModesReport) -> Figure {
+    let f_max = r.modes.natural_frequencies_hz.last().copied().unwrap_or(1.0);
+    let slowest = r.meshes.iter().map(|m| m.orders_per_drive_revolution).fold(f64::INFINITY, f64::min);
+    let top = (2.0 * r.drive_speed_rpm).max(1.1 * f_max * 60.0 / slowest);
+    let y_top = 1.1 * f_max;
+    let mut series = Vec::new();
+    for (i, mesh) in r.meshes.iter().enumerate() {
+        for n in 1..=HARMONICS {
+            let slope = f64::from(n) * mesh.orders_per_drive_revolution / 60.0;
+            series.push(Series {
+                label: if n == 1 { format!("mesh {} × 1…{HARMONICS}", mesh.name) } else { String::new() },
+                x: vec![0.0, top.min(y_top / slope)],
+                y: vec![0.0, (slope * top).min(y_top)],
+                color: i,
+                stems: false,
+            });
+        }
+    }
+    for (i, f) in r.modes.natural_frequencies_hz.iter().enumerate() {
+        let label = if i == 0 { "natural frequencies".to_string() } else { String::new() };
+        series.push(Series { label, x: vec![0.0, top], y: vec![*f, *f], color: 4, stems: false });
+    }
+    Figure {
+        title: "Interference diagram (gear train)".into(),
+        panels: vec![Panel {
+            x_label: format!("{} speed (rpm)", r.drive_wheel),
             y_label: "frequency (Hz)".into(),
             series,
             x_range: Some((0.0, top)),

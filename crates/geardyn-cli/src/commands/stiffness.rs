@@ -44,6 +44,9 @@ pub struct StiffnessArgs {
 /// Runs the command.
 pub fn run(path: &Path, overrides: &[String], args: &StiffnessArgs) -> CliResult<()> {
     let loaded = geardyn_case::load::load_case(path, overrides)?;
+    if loaded.case.is_train() {
+        return train(path, &loaded, args);
+    }
     let StiffnessAnalysis { geometry, options, mesh, report, revolutions } =
         stiffness_analysis(&loaded, args.revolutions, args.crack_table)?;
     if let Some(out) = &args.out {
@@ -251,4 +254,30 @@ fn to_text(r: &StiffnessReport) -> String {
         let _ = writeln!(t, "\nwarning: {w}");
     }
     t
+}
+
+/// `stiffness` of a gear train: each mesh's report (JSON keyed by mesh, or a table per mesh).
+fn train(path: &Path, loaded: &geardyn_case::LoadedCase, args: &StiffnessArgs) -> CliResult<()> {
+    if args.out.is_some() || args.plot.is_some() || args.tooth_plot.is_some() {
+        return Err(crate::error::CliError::from(geardyn_case::CaseError::Usage(
+            "--out, --plot and --tooth-plot write one mesh's curve: for a gear train pick the mesh's pair \
+             (or use --json, which reports every mesh)"
+                .into(),
+        )));
+    }
+    let reports = geardyn_case::train::per_mesh(loaded, |sub| {
+        Ok(stiffness_analysis(sub, args.revolutions, args.crack_table)?.report)
+    })?;
+    if args.json {
+        let text = serde_json::to_string_pretty(&geardyn_case::train::per_mesh_json(&reports))
+            .expect("a report of finite numbers serialises");
+        print_stdout(&format!("{text}\n"));
+    } else {
+        let mut text = format!("geardyn stiffness — {} (gear train)\n", path.display());
+        for (name, r) in &reports {
+            text.push_str(&format!("\nmesh {name}\n{}", to_text(r)));
+        }
+        print_stdout(&text);
+    }
+    Ok(())
 }

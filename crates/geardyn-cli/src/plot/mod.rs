@@ -17,6 +17,7 @@ pub mod response;
 pub mod signal;
 pub mod sweep;
 pub mod tooth;
+pub mod train;
 
 use crate::output::{write_atomic, AtomicFile};
 

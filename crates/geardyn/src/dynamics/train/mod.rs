@@ -155,11 +155,11 @@ impl TrainModel {
         1.0 / self.speed_ratio[self.load_coordinate]
     }
 
-    /// Mesh frequency of mesh m at the nominal speeds: z_a ω_a/2π, Hz.
+    /// Mesh frequency of mesh m at the nominal speeds: z_a ω_a/2π = ω_a/φ_p, Hz.
     pub fn mesh_frequency(&self, m: usize) -> f64 {
         let mesh = &self.meshes[m];
         let omega = self.speed_ratio[mesh.coordinates[0]] * self.nominal_speed;
-        omega / mesh.pair.mesh.kinematics.angular_pitch / std::f64::consts::TAU
+        omega / mesh.pair.mesh.kinematics.angular_pitch
     }
 
     /// The rotations (θ_a, θ_b, ω_a, ω_b) of mesh m in a state.

@@ -14,6 +14,8 @@ use crate::output::timeseries::{CsvWriter, NpyWriter};
 use crate::output::{check_free_space, print_stdout, shown, timeseries_bytes, write_atomic};
 use crate::plot::response::{response_plot, Traces};
 
+mod train;
+
 /// Command-line switches of `simulate`.
 #[derive(Debug, Clone)]
 pub struct SimulateArgs {
@@ -28,6 +30,9 @@ pub struct SimulateArgs {
 /// Runs the command.
 pub fn run(path: &Path, overrides: &[String], args: &SimulateArgs) -> CliResult<()> {
     let loaded = geardyn_case::load::load_case(path, overrides)?;
+    if loaded.case.is_train() {
+        return train::run(path, &loaded, args);
+    }
     let prepared = prepare(&loaded)?;
     let started = std::time::Instant::now();
     let summary = write_outputs(&prepared, args)?;
@@ -211,7 +216,7 @@ fn natural_frequencies(p: &Prepared) -> Vec<f64> {
     }
 }
 
-fn progress_bar(count: u64) -> Option<indicatif::ProgressBar> {
+pub(crate) fn progress_bar(count: u64) -> Option<indicatif::ProgressBar> {
     if !std::io::stderr().is_terminal() || count < 200_000 {
         return None;
     }

@@ -1,0 +1,127 @@
+//! `geardyn simulate` on a gear train (SPEC §5.5): DIR/timeseries.csv (+ .npy) with per-wheel
+//! and per-mesh columns, DIR/summary.json with each mesh's statistics, and with --plot
+//! DIR/response.{png,svg} (one DTE panel per mesh) and DIR/spectrum.{png,svg} (each mesh's DTE
+//! spectrum with every mesh's harmonics marked).
+
+use geardyn::dynamics::TrainSample;
+use geardyn_case::train::{
+    prepare_train, simulate_train_observed, train_channels, train_row, PreparedTrain, TrainSummary,
+};
+use geardyn_case::LoadedCase;
+
+use super::SimulateArgs;
+use crate::error::{CliError, CliResult};
+use crate::output::timeseries::{CsvWriter, NpyWriter};
+use crate::output::{check_free_space, print_stdout, shown, timeseries_bytes, write_atomic};
+use crate::plot::train::{train_response_figure, train_spectrum_figure, TrainTraces};
+
+/// Runs a train case and writes its files.
+pub fn run(path: &std::path::Path, loaded: &LoadedCase, args: &SimulateArgs) -> CliResult<()> {
+    let p = prepare_train(loaded)?;
+    let started = std::time::Instant::now();
+    let summary = write_outputs(&p, args)?;
+    let elapsed = started.elapsed().as_secs_f64();
+    let mut text = format!(
+        "geardyn simulate — {} (gear train: {} wheels, {} meshes, ratio {:.4})\nwrote {} ({} rows × {} columns){}, summary.json{}\n",
+        path.display(),
+        p.model.wheel_names.len(),
+        p.model.meshes.len(),
+        summary.ratio,
+        shown(&args.out, "timeseries.csv"),
+        summary.samples,
+        summary.columns.len(),
+        if args.npy { ", timeseries.npy" } else { "" },
+        if args.plot { ", pictures response.png, spectrum.png (and .svg)" } else { "" },
+    );
+    text.push_str(&format!("solver {}\n", summary.solver));
+    for (name, m) in &summary.meshes.0 {
+        text.push_str(&format!(
+            "mesh {name} ({} → {}, ratio {:.4}, mesh frequency {:.2} Hz): DTE mean {:.4} µm, peak-to-peak {:.4} µm; \
+             force {:.1} … {:.1} N (static {:.1} N); dynamic factor {}\n",
+            m.wheels[0],
+            m.wheels[1],
+            m.ratio,
+            m.mesh_frequency_hz,
+            m.dte_m.mean * 1e6,
+            m.dte_m.peak_to_peak * 1e6,
+            m.mesh_force_n.min,
+            m.mesh_force_n.max,
+            m.mesh_force_n.static_force,
+            m.dynamic_factor.map_or("none (no mean load)".to_string(), |k| format!("{k:.4}"))
+        ));
+    }
+    text.push_str(&format!("{:.3} s simulated in {elapsed:.3} s\n", p.run.settle + p.run.duration));
+    if !args.plot {
+        text.push_str(&format!(
+            "add --plot for response and spectrum pictures ({} …)\n",
+            shown(&args.out, "response.png")
+        ));
+    }
+    print_stdout(&text);
+    Ok(())
+}
+
+fn write_outputs(p: &PreparedTrain, args: &SimulateArgs) -> CliResult<TrainSummary> {
+    let names: Vec<String> = train_channels(p).into_iter().map(|c| c.name).collect();
+    let count = p
+        .run
+        .grid()
+        .map_err(|e| {
+            CliError::from(geardyn_case::CaseError::Model { context: "the output grid".into(), source: e })
+        })?
+        .count;
+    let mut csv = CsvWriter::create(&args.out.join("timeseries.csv"), &names)?;
+    let mut npy = match args.npy {
+        true => Some(NpyWriter::create(&args.out.join("timeseries.npy"), count, names.len())?),
+        false => None,
+    };
+    check_free_space(
+        &args.out,
+        timeseries_bytes(count, names.len(), args.npy),
+        "the time series (timeseries.csv/.npy)",
+    )?;
+    let progress = super::progress_bar(count);
+    let mut traces = TrainTraces::default();
+    let mut values = Vec::with_capacity(names.len());
+    let mut written = 0u64;
+    let observe = |s: &TrainSample| -> CliResult<()> {
+        train_row(p, s, &mut values);
+        csv.write(&values)?;
+        if let Some(n) = npy.as_mut() {
+            n.write(&values)?;
+        }
+        if args.plot {
+            traces.push(s);
+        }
+        written += 1;
+        if let Some(bar) = &progress {
+            if written % 4096 == 0 {
+                bar.set_position(written);
+            }
+        }
+        Ok(())
+    };
+    let summary = simulate_train_observed(p, observe).map_err(|e| match e {
+        Ok(observer) => observer,
+        Err(case) => CliError::from(case),
+    })?;
+    if let Some(bar) = progress {
+        bar.finish_and_clear();
+    }
+    csv.commit()?;
+    if let Some(n) = npy {
+        n.commit()?;
+    }
+    let json = serde_json::to_string_pretty(&summary).expect("a summary of finite numbers serialises");
+    write_atomic(&args.out.join("summary.json"), format!("{json}\n").as_bytes())?;
+    if args.plot {
+        let title = p.case.description.clone().unwrap_or_else(|| "geardyn simulate (gear train)".into());
+        let response = train_response_figure(&title, p, &traces);
+        let spectrum = train_spectrum_figure(&title, p, &traces)?;
+        for ext in ["png", "svg"] {
+            crate::plot::save(&response, &args.out.join(format!("response.{ext}")))?;
+            crate::plot::save(&spectrum, &args.out.join(format!("spectrum.{ext}")))?;
+        }
+    }
+    Ok(summary)
+}
