@@ -18,6 +18,11 @@
 //! near-zero line, 1e-7 of the mesh line, made of resampling error) by at most 8.2e-8; no
 //! integration output (DTE, forces, dynamic factor, solver counts) changed by a bit.
 //!
+//! `two-stage.*` (issue 24, the gear train) were added with the train: reviewed against the
+//! closed forms its test checks (ratio 6, mesh frequencies 625 and 250 Hz, static mesh forces
+//! 50 N m/rb_p1 = 1418.9 N and 100 N m/rb_p2 = 2660.4 N); blessing them rewrote every other
+//! golden file byte for byte (the solver's new landing interface changed no pair number).
+//!
 //! Regenerate (only when an issue changes the physics on purpose, and say so in the commit):
 //!
 //! ```sh
