@@ -25,6 +25,10 @@ fn report_to_py<'py>(py: Python<'py>, report: &impl Serialize) -> PyResult<Bound
 /// The geometry of the pair, as `geardyn geometry --json` (SI units: m, kg, kg m², Hz, s).
 #[pyfunction]
 pub fn geometry<'py>(py: Python<'py>, case: &PyCase) -> PyResult<Bound<'py, PyAny>> {
+    if case.loaded.case.is_train() {
+        let reports = geardyn_case::train::per_mesh(&case.loaded, geometry_report).or_raise(py)?;
+        return to_py(py, &geardyn_case::train::per_mesh_json(&reports));
+    }
     let report = geometry_report(&case.loaded).or_raise(py)?;
     report_to_py(py, &report)
 }
@@ -41,6 +45,26 @@ pub fn stiffness<'py>(
     revolutions: Option<f64>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let loaded = &case.loaded;
+    if loaded.case.is_train() {
+        // Each mesh's report with its curve, keyed by mesh (`geardyn stiffness --json` of a train
+        // plus the curves).
+        let reports = py
+            .detach(|| {
+                geardyn_case::train::per_mesh(loaded, |sub| {
+                    let a = stiffness_analysis(sub, revolutions, false)?;
+                    Ok((a.report, StiffnessCurve::sample(&a.mesh, a.revolutions)))
+                })
+            })
+            .or_raise(py)?;
+        let meshes = PyDict::new(py);
+        for (name, (report, curve)) in reports {
+            meshes.set_item(name, report_with_curve(py, &report, curve)?)?;
+        }
+        let out = PyDict::new(py);
+        out.set_item("model", "train")?;
+        out.set_item("meshes", meshes)?;
+        return Ok(out.into_any());
+    }
     let (report, curve) = py
         .detach(|| {
             let a = stiffness_analysis(loaded, revolutions, false)?;
@@ -48,7 +72,16 @@ pub fn stiffness<'py>(
             Ok((a.report, curve))
         })
         .or_raise(py)?;
-    let report = report_to_py(py, &report)?;
+    report_with_curve(py, &report, curve)
+}
+
+/// A stiffness report as a dict with its curve's columns under `"curve"`.
+fn report_with_curve<'py>(
+    py: Python<'py>,
+    report: &geardyn_case::StiffnessReport,
+    curve: StiffnessCurve,
+) -> PyResult<Bound<'py, PyAny>> {
+    let report = report_to_py(py, report)?;
     let arrays = PyDict::new(py);
     let names = curve.column_names();
     let pairs = curve.pairs.iter().map(|&n| n as f64).collect::<Vec<_>>();
@@ -66,6 +99,12 @@ pub fn stiffness<'py>(
 #[pyfunction]
 pub fn friction<'py>(py: Python<'py>, case: &PyCase) -> PyResult<Bound<'py, PyAny>> {
     let loaded = &case.loaded;
+    if loaded.case.is_train() {
+        let reports = py
+            .detach(|| geardyn_case::train::per_mesh(loaded, |sub| Ok(friction_analysis(sub)?.report)))
+            .or_raise(py)?;
+        return to_py(py, &geardyn_case::train::per_mesh_json(&reports));
+    }
     let report = py.detach(|| friction_analysis(loaded).map(|a| a.report)).or_raise(py)?;
     report_to_py(py, &report)
 }
@@ -75,12 +114,33 @@ pub fn friction<'py>(py: Python<'py>, case: &PyCase) -> PyResult<Bound<'py, PyAn
 #[pyfunction]
 pub fn simulate(py: Python<'_>, case: &PyCase) -> PyResult<PyRun> {
     let loaded = &case.loaded;
+    if loaded.case.is_train() {
+        return simulate_train(py, case);
+    }
     let (run, recording) = py.detach(|| prepare(loaded).and_then(|p| simulate_recorded(&p))).or_raise(py)?;
     let summary = serde_json::to_value(&run.summary)
         .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("summary does not serialise: {e}")))?;
     let names = recording.channels.iter().map(|c| c.name.clone()).collect();
     let units = recording.channels.iter().map(|c| c.unit.to_string()).collect();
     PyRun::new(py, summary, names, units, recording.data)
+}
+
+/// A gear train's run (SPEC §5.5): channels by wheel and mesh name (`theta_p1_rad`,
+/// `dte_s1_m` …), the summary with `meshes`.
+fn simulate_train(py: Python<'_>, case: &PyCase) -> PyResult<PyRun> {
+    use geardyn_case::train::{prepare_train, simulate_train_recorded, train_channels};
+    let loaded = &case.loaded;
+    let (channels, (summary, columns)) = py
+        .detach(|| {
+            let p = prepare_train(loaded)?;
+            Ok::<_, geardyn_case::CaseError>((train_channels(&p), simulate_train_recorded(&p)?))
+        })
+        .or_raise(py)?;
+    let summary = serde_json::to_value(&summary)
+        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("summary does not serialise: {e}")))?;
+    let names = channels.iter().map(|c| c.name.clone()).collect();
+    let units = channels.iter().map(|c| c.unit.to_string()).collect();
+    PyRun::new(py, summary, names, units, columns)
 }
 
 /// Case indices and ids with the (key, value text) overrides of each case.

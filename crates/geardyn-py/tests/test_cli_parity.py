@@ -53,6 +53,12 @@ def test_geometry_is_geometry_json(example, cli_json):
 @pytest.mark.parametrize("example", EXAMPLES, ids=IDS)
 def test_stiffness_is_stiffness_json_and_its_curve_the_csv(example, cli, cli_json, tmp_path):
     report = gd.stiffness(gd.Case.from_file(example))
+    if report.get("model") == "train":
+        # A gear train: each mesh's report with its curve; the CLI writes no per-mesh CSV yet.
+        for mesh in report["meshes"].values():
+            assert set(mesh.pop("curve")) >= {"theta1_rad", "k_n_per_m", "pairs"}
+        assert report == cli_json("stiffness", example, "--json")
+        return
     curve = report.pop("curve")
     assert report == cli_json("stiffness", example, "--json")
     cli("stiffness", example, "--out", tmp_path / "k.csv")

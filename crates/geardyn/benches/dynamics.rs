@@ -9,14 +9,18 @@
 //! (`lateral_*`, issue 12) is the healthy square-wave case on isotropic bearings of 3e8 N/m and
 //! 2000 N s/m per wheel (two deep-groove ball bearings of a 25–35 mm shaft at 1–2 kN: 1e8–3e8 N/m
 //! each, Harris & Kotzalas 2006, see `dynamics::lateral::bearing`), 12 states; `lateral_rhs_call`
-//! its right-hand side at the same state as `rhs_call`.
+//! its right-hand side at the same state as `rhs_call`. The gear train (issue 24): `train_*` is
+//! the healthy square-wave pair assembled as a train of two wheels and one mesh (its cost over
+//! the pair's is the assembly's overhead), and `train2_*` two seed pairs in series on a flexible
+//! shaft of 1e5 N m/rad (3 coordinates, 6 states in a state of capacity 8).
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use geardyn::dynamics::train::{TrainMeshSpec, TrainShaftSpec, TrainWheelSpec};
 use geardyn::dynamics::{
-    simulate, BearingSupport, CoupledModel, CoupledOptions, DynamicsOptions, LateralOptions, RunOptions,
-    TorsionalModel,
+    simulate, simulate_train, BearingSupport, CoupledModel, CoupledOptions, DynamicsOptions, LateralOptions,
+    Load, RunOptions, TorsionalModel, TrainModel, TrainSpec,
 };
 use geardyn::friction::FrictionModel;
 use geardyn::solver::{Context, EventSystem, Method, SolverOptions};
@@ -55,6 +59,39 @@ fn lateral_model() -> CoupledModel {
     let lateral = LateralOptions { bearings: [bearing; 2], ..LateralOptions::default() };
     let options = CoupledOptions { lateral: Some(lateral), driveline: None };
     CoupledModel::new(&g, paper_model(0.0, false, 0.0), &options).unwrap()
+}
+
+/// The paper pair as a train of one mesh (`stages` = 1), or two paper pairs in series, the
+/// first's gear and the second's pinion on a shaft of 1e5 N m/rad.
+fn train_model(stages: usize) -> TrainModel {
+    let pair = paper_model(0.0, false, 0.0);
+    let [j1, j2] = pair.inertia;
+    let mut wheels = vec![
+        TrainWheelSpec { name: "p1".into(), inertia: j1 },
+        TrainWheelSpec { name: "g1".into(), inertia: j2 },
+    ];
+    let mut meshes = vec![TrainMeshSpec { name: "s1".into(), wheels: [0, 1], pair: pair.clone() }];
+    let mut shafts = Vec::new();
+    if stages == 2 {
+        wheels.push(TrainWheelSpec { name: "p2".into(), inertia: j1 });
+        wheels.push(TrainWheelSpec { name: "g2".into(), inertia: j2 });
+        meshes.push(TrainMeshSpec { name: "s2".into(), wheels: [2, 3], pair: pair.clone() });
+        shafts.push(TrainShaftSpec { name: "i".into(), wheels: [1, 2], stiffness: Some(1e5), damping: 1.0 });
+    }
+    let ratio = pair.base_radius[1] / pair.base_radius[0];
+    let load = Load::Torque { torque: 130.0 * ratio.powi(stages as i32) };
+    let load_wheel = wheels.len() - 1;
+    let spec = TrainSpec {
+        wheels,
+        meshes,
+        shafts,
+        drive_wheel: 0,
+        load_wheel,
+        drive: pair.drive.clone(),
+        load,
+        speed: pair.nominal_speed,
+    };
+    TrainModel::new(spec).unwrap()
 }
 
 fn run(method: Method) -> RunOptions {
@@ -107,7 +144,46 @@ fn one_second(c: &mut Criterion) {
             })
         })
     });
+    for (name, model) in [("train_healthy_dopri5", train_model(1)), ("train2_healthy_dopri5", train_model(2))]
+    {
+        let options = run(dopri);
+        let stats = simulate_train(&model, &options, |s| {
+            black_box(s);
+        })
+        .unwrap();
+        eprintln!("{name}: {stats}");
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                simulate_train(&model, &options, |s| {
+                    black_box(s);
+                })
+            })
+        });
+    }
     group.finish();
+}
+
+/// One RHS call of a train at the state of `rhs_call` (θ1 = 0.1 rad, double contact).
+fn one_train_rhs(c: &mut Criterion) {
+    fn bench<const N: usize>(c: &mut Criterion, name: &str, model: &TrainModel) {
+        let start = model.initial_state();
+        let mut y = [0.0; N];
+        y[..start.len()].copy_from_slice(&start);
+        y[0] = 0.1;
+        let ctx = Context {
+            segment: EventSystem::<N>::segment(model, 0.1),
+            mode: EventSystem::<N>::initial_mode(model, 0.0, &y),
+        };
+        let mut dy = [0.0; N];
+        c.bench_function(name, |b| {
+            b.iter(|| {
+                EventSystem::<N>::rhs(model, 0.0, black_box(&y), &ctx, &mut dy);
+                black_box(dy)
+            })
+        });
+    }
+    bench::<4>(c, "train_rhs_call", &train_model(1));
+    bench::<8>(c, "train2_rhs_call", &train_model(2));
 }
 
 fn one_rhs(c: &mut Criterion) {
@@ -145,5 +221,5 @@ fn one_lateral_rhs(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, one_second, one_rhs, one_lateral_rhs);
+criterion_group!(benches, one_second, one_rhs, one_lateral_rhs, one_train_rhs);
 criterion_main!(benches);

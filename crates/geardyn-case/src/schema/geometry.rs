@@ -46,9 +46,6 @@ impl Default for PairSection {
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct WheelSection {
-    /// The wheel's name in a train (`[[wheel]] name = "p1"`; not a key of `[pinion]`/`[gear]`).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub name: Option<String>,
     /// Number of teeth. Required.
     pub teeth: Option<i64>,
     /// Profile shift coefficient x. Default 0.
@@ -84,13 +81,15 @@ pub struct WheelSection {
     pub errors: Option<ErrorsSection>,
     /// Tip and root relief, a tabulated deviation (`[pinion.modification]`, SPEC §3).
     pub modification: Option<super::ModificationSection>,
+    /// The wheel's name in a train (`[[wheel]] name = "p1"`; not a key of `[pinion]`/`[gear]`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
 }
 
 impl Default for WheelSection {
     fn default() -> Self {
         let w = Wheel::default();
         WheelSection {
-            name: None,
             teeth: None,
             profile_shift: w.profile_shift,
             face_width_mm: None,
@@ -108,6 +107,7 @@ impl Default for WheelSection {
             bearing_damping_v_n_s_per_m: None,
             errors: None,
             modification: None,
+            name: None,
         }
     }
 }

@@ -89,9 +89,22 @@ pub struct TrainSummary {
     pub meshes: indexmap_like::Meshes,
     /// Solver statistics.
     pub solver: SolverStats,
+    /// Duration, sampling and the columns written.
+    pub run: TrainRunReport,
+}
+
+/// `run` of a train's summary.
+#[derive(Debug, Clone, Serialize)]
+pub struct TrainRunReport {
+    /// Settling time simulated and not written, s.
+    pub settle_s: f64,
+    /// Written duration, s.
+    pub duration_s: f64,
+    /// Output sample rate, Hz.
+    pub sample_rate_hz: f64,
     /// Samples written.
     pub samples: u64,
-    /// The columns.
+    /// Time-series column names.
     pub columns: Vec<String>,
 }
 
@@ -175,20 +188,29 @@ pub fn simulate_train_observed<E>(
         ratio: model.overall_ratio(),
         meshes: indexmap_like::Meshes(meshes),
         solver: stats,
-        samples,
-        columns: train_channels(p).into_iter().map(|c| c.name).collect(),
+        run: TrainRunReport {
+            settle_s: p.run.settle,
+            duration_s: p.run.duration,
+            sample_rate_hz: p.run.sample_rate,
+            samples,
+            columns: train_channels(p).into_iter().map(|c| c.name).collect(),
+        },
     })
 }
 
-/// Runs a prepared train and keeps every sample's row in memory (tests, Python).
+/// Runs a prepared train and keeps every channel in memory, one vector per column of
+/// [`train_channels`] (tests, Python).
 pub fn simulate_train_recorded(p: &PreparedTrain) -> CaseResult<(TrainSummary, Vec<Vec<f64>>)> {
-    let mut rows = Vec::new();
+    let count = p.run.grid().map(|g| g.count as usize).unwrap_or(0);
+    let mut columns: Vec<Vec<f64>> = train_channels(p).iter().map(|_| Vec::with_capacity(count)).collect();
     let mut row = Vec::new();
     let summary = simulate_train_observed(p, |s| -> Result<(), ()> {
         train_row(p, s, &mut row);
-        rows.push(row.clone());
+        for (c, v) in columns.iter_mut().zip(&row) {
+            c.push(*v);
+        }
         Ok(())
     })
     .map_err(|e| e.err().unwrap_or(CaseError::Usage("the run stopped".into())))?;
-    Ok((summary, rows))
+    Ok((summary, columns))
 }

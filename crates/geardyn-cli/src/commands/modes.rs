@@ -178,7 +178,7 @@ fn train_interference_diagram(r: &geardyn_case::train::TrainModesReport) -> Figu
     }
     for (i, f) in r.modes.natural_frequencies_hz.iter().enumerate() {
         let label = if i == 0 { "natural frequencies".to_string() } else { String::new() };
-        series.push(Series { label, x: vec![0.0, top], y: vec![*f, *f], color: 4, stems: false });
+        series.push(Series { label, x: vec![0.0, top], y: vec![*f, *f], color: 7, stems: false });
     }
     Figure {
         title: "Interference diagram (gear train)".into(),

@@ -28,8 +28,8 @@ pub fn run(path: &std::path::Path, loaded: &LoadedCase, args: &SimulateArgs) -> 
         p.model.meshes.len(),
         summary.ratio,
         shown(&args.out, "timeseries.csv"),
-        summary.samples,
-        summary.columns.len(),
+        summary.run.samples,
+        summary.run.columns.len(),
         if args.npy { ", timeseries.npy" } else { "" },
         if args.plot { ", pictures response.png, spectrum.png (and .svg)" } else { "" },
     );

@@ -1,0 +1,37 @@
+"""A gear train from Python (SPEC §5.5): channels by wheel and mesh name, the summary's meshes,
+the per-mesh reports, and a train error as a keyed CaseError."""
+
+import numpy as np
+import pytest
+
+import geardyn as gd
+from conftest import ROOT
+
+TWO_STAGE = ROOT / "examples" / "two-stage.toml"
+
+
+def test_a_train_runs_with_channels_by_wheel_and_mesh():
+    run = gd.simulate(gd.Case.from_file(TWO_STAGE))
+    for name in ["theta_p1_rad", "omega_g2_rad_s", "dte_s1_m", "dte_s2_m", "mesh_force_s2_n"]:
+        assert name in run, name
+    meshes = run.summary["meshes"]
+    # z n of each mesh: 25 × 1500/60 and 20 × 750/60 Hz.
+    assert meshes["s1"]["mesh_frequency_hz"] == pytest.approx(625.0, rel=1e-12)
+    assert meshes["s2"]["mesh_frequency_hz"] == pytest.approx(250.0, rel=1e-12)
+    assert run.summary["ratio"] == pytest.approx(6.0, rel=1e-12)
+    # The second stage carries twice the first's torque on a pinion of 40/37.5 the base radius.
+    f1, f2 = np.mean(run["mesh_force_s1_n"]), np.mean(run["mesh_force_s2_n"])
+    assert f2 / f1 == pytest.approx(2.0 * 37.5 / 40.0, rel=0.01)
+
+
+def test_the_pair_reports_of_a_train_are_per_mesh():
+    g = gd.geometry(gd.Case.from_file(TWO_STAGE))
+    assert g["model"] == "train" and set(g["meshes"]) == {"s1", "s2"}
+    assert g["meshes"]["s2"]["gear_ratio"] == pytest.approx(3.0)
+
+
+def test_a_mesh_naming_an_unknown_wheel_is_a_case_error():
+    case = gd.Case.from_file(TWO_STAGE).with_set({"mesh.1.wheels": ["p2", "nope"]})
+    with pytest.raises(gd.CaseError) as e:
+        gd.simulate(case)
+    assert e.value.key == "mesh.1.wheels"
