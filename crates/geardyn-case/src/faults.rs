@@ -9,7 +9,9 @@ use geardyn::stiffness::crack::{max_crack_depth, DEFAULT_CRACK_ANGLE_DEG};
 use geardyn::{Fault, Geometry, ToothForm, WheelId};
 
 use crate::error::InvalidKey;
-use crate::schema::{invalid, FaultKindName, FaultSection, ToothSelector, WheelName};
+use crate::schema::{
+    invalid, kinds_taking, FaultKindInfo, FaultKindName, FaultSection, ToothSelector, WheelName, FAULT_KINDS,
+};
 use crate::width_faults;
 
 /// The wheel of a fault.
@@ -20,38 +22,20 @@ pub fn wheel_id(w: WheelName) -> WheelId {
     }
 }
 
-/// The optional keys of `[[fault]]` and the kinds that use each.
-const KEY_USERS: [(&str, &[FaultKindName]); 11] = {
-    use FaultKindName::*;
+/// The keys of `[[fault]]` besides `kind`, `wheel` and `tooth`, and whether the entry gives
+/// each (the schema's fields; a test checks them against [`crate::schema::FAULT_KINDS`]).
+pub fn given_keys(f: &FaultSection) -> [(&'static str, bool); 10] {
     [
-        ("fraction", &[StiffnessReduction, BrokenTooth]),
-        ("depth_mm", &[RootCrack, Spall, ChippedTooth]),
-        ("angle_deg", &[RootCrack]),
-        ("start_mm", &[Spall]),
-        ("length_mm", &[Spall]),
-        ("width_mm", &[Spall, ChippedTooth]),
-        ("area_fraction", &[Pitting]),
-        ("pit_diameter_mm", &[Pitting]),
-        ("band_mm", &[Pitting]),
-        ("seed", &[Pitting]),
-        ("tooth = \"all\"", &[Pitting]),
-    ]
-};
-
-/// The keys given in an entry (by the names of [`KEY_USERS`]).
-fn given(f: &FaultSection) -> [bool; 11] {
-    [
-        f.fraction.is_some(),
-        f.depth_mm.is_some(),
-        f.angle_deg.is_some(),
-        f.start_mm.is_some(),
-        f.length_mm.is_some(),
-        f.width_mm.is_some(),
-        f.area_fraction.is_some(),
-        f.pit_diameter_mm.is_some(),
-        f.band_mm.is_some(),
-        f.seed.is_some(),
-        matches!(f.tooth, ToothSelector::Name(_)),
+        ("fraction", f.fraction.is_some()),
+        ("depth_mm", f.depth_mm.is_some()),
+        ("angle_deg", f.angle_deg.is_some()),
+        ("start_mm", f.start_mm.is_some()),
+        ("length_mm", f.length_mm.is_some()),
+        ("width_mm", f.width_mm.is_some()),
+        ("area_fraction", f.area_fraction.is_some()),
+        ("pit_diameter_mm", f.pit_diameter_mm.is_some()),
+        ("band_mm", f.band_mm.is_some()),
+        ("seed", f.seed.is_some()),
     ]
 }
 
@@ -125,24 +109,48 @@ impl Site {
 
     /// Every key given must belong to the entry's kind.
     fn keys_of_kind(&self, f: &FaultSection) -> Result<(), InvalidKey> {
-        for ((key, users), present) in KEY_USERS.iter().zip(given(f)) {
-            if present && !users.contains(&f.kind) {
-                let names: Vec<String> = users.iter().map(|k| format!("kind = \"{}\"", k.name())).collect();
-                let key_path = if key.starts_with("tooth") { self.key("tooth") } else { self.key(key) };
-                return Err(invalid(
-                    &key_path,
-                    "(given)",
-                    &format!(
-                        "this key belongs to {} (this entry is kind = \"{}\")",
-                        names.join(" or "),
-                        f.kind.name()
-                    ),
-                    "remove it",
-                ));
+        let info = f.kind.info();
+        for (key, present) in given_keys(f) {
+            if present && info.key(key).is_none() {
+                return Err(foreign_key(&self.key(key), key, info));
             }
+        }
+        if matches!(f.tooth, ToothSelector::Name(_)) && !info.all_teeth {
+            let all: Vec<String> = FAULT_KINDS
+                .iter()
+                .filter(|k| k.all_teeth)
+                .map(|k| format!("kind = \"{}\"", k.name))
+                .collect();
+            return Err(invalid(
+                &self.key("tooth"),
+                "(given)",
+                &format!(
+                    "tooth = \"all\" belongs to {} (this entry is kind = \"{}\")",
+                    all.join(" or "),
+                    info.name
+                ),
+                "give one tooth index, e.g. tooth = 0",
+            ));
         }
         Ok(())
     }
+}
+
+/// The error for a key `key` (path `path`) that the kind `info` does not take: the kinds that
+/// take it, the kind's own keys, and to remove it.
+pub fn foreign_key(path: &str, key: &str, info: &FaultKindInfo) -> InvalidKey {
+    let users = kinds_taking(key);
+    let owner = if users.is_empty() {
+        "is not a key of any fault kind".to_string()
+    } else {
+        format!("this key belongs to {users}")
+    };
+    invalid(
+        path,
+        "(given)",
+        &format!("{owner} (this entry is kind = \"{}\", which takes {})", info.name, info.key_list()),
+        "remove it",
+    )
 }
 
 /// The fraction of a `stiffness_reduction`, in [0, 1).

@@ -165,6 +165,22 @@ fn no_physical_case_is_in_two_splits() {
 }
 
 #[test]
+fn a_chipped_tooth_label_runs_with_its_default_severity() {
+    // Issue 30: `severity` alone sets a chipped tooth's depth_mm (its width is a key of the label).
+    let dir = tempfile::tempdir().unwrap();
+    let text = spec("").replace(
+        "kind = \"root_crack\"\nseverity = [2.0]",
+        "kind = \"chipped_tooth\"\nseverity = [2.0]\nkeys = { width_mm = 10.0 }",
+    );
+    let out = dir.path().join("out");
+    let said = run(&write_spec(dir.path(), &text), &out, &[]);
+    assert!(said.contains("8 records run now"), "{said}");
+    let labels: BTreeSet<String> =
+        files(&out).values().flat_map(|b| batches(b)).flat_map(|b| strings(&b, "label")).collect();
+    assert!(labels.contains("chipped_tooth depth_mm=2"), "{labels:?}");
+}
+
+#[test]
 fn bad_specs_name_the_spec_key() {
     let dir = tempfile::tempdir().unwrap();
     for (change, key) in [
@@ -172,6 +188,16 @@ fn bad_specs_name_the_spec_key() {
         (spec("").replace("severity = [2.0]", "severity = [40.0]"), "`label.1.severity = 40`"),
         (spec("").replace("severity = [2.0]", ""), "`label.1.severity = (missing)`"),
         (spec("").replace("kind = \"root_crack\"", "kind = \"root_crak\""), "label.1.kind"),
+        // Issue 30: a chipped tooth's severity is its depth_mm; the width it needs is asked for.
+        (
+            spec("").replace("kind = \"root_crack\"", "kind = \"chipped_tooth\""),
+            "`label.1.keys.width_mm = (missing)`",
+        ),
+        (
+            spec("")
+                .replace("kind = \"root_crack\"", "kind = \"chipped_tooth\"\nseverity_key = \"length_mm\""),
+            "`label.1.severity_key = \"length_mm\"`: is not a key of kind = \"chipped_tooth\"",
+        ),
         (spec("").replace("channel = \"dte_m\"", "channel = \"dte\""), "`signal.channel = \"dte\"`"),
         (spec("").replace("[1200.0, 1500.0]", "[1200.0, -5.0]"), "`speed_rpm"),
         (spec("[split]\ntrain = 0.9\n"), "`split.test = 0.15`: train + validation + test must add up to 1"),

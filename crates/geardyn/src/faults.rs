@@ -111,19 +111,6 @@ impl Fault {
         }
     }
 
-    /// The case-file name of the kind.
-    pub fn kind_name(&self) -> &'static str {
-        match self {
-            Fault::StiffnessReduction { .. } => "stiffness_reduction",
-            Fault::RootCrack { .. } => "root_crack",
-            Fault::Spall { .. } => "spall",
-            Fault::Pitting { .. } => "pitting",
-            Fault::ChippedTooth { .. } => "chipped_tooth",
-            Fault::MissingTooth { .. } => "missing_tooth",
-            Fault::BrokenTooth { .. } => "broken_tooth",
-        }
-    }
-
     /// Whether the fault acts through the contact width ([`crate::stiffness::contact_width`]).
     pub fn is_width_fault(&self) -> bool {
         !matches!(self, Fault::StiffnessReduction { .. } | Fault::RootCrack { .. })

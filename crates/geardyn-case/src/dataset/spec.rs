@@ -39,7 +39,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{CaseError, CaseResult, InvalidKey};
-use crate::schema::invalid;
+use crate::faults::foreign_key;
+use crate::schema::{default_severity_list, invalid, kinds_taking, FaultKey, FaultKindInfo, FAULT_KINDS};
 
 /// Default records per Parquet file (`DIR/data/part-NNNNNN.parquet`).
 pub const DEFAULT_RECORDS_PER_CHUNK: u32 = 64;
@@ -164,23 +165,17 @@ pub struct Axis {
     pub count: Option<u32>,
 }
 
-/// The fault key that a kind's severity sets (SPEC §7 `[[fault]]` keys): `fraction` of a
-/// stiffness reduction, `depth_mm` of a root crack, `length_mm` of a spall or a chipped tooth,
-/// `area_fraction` of pitting, `fraction` of a broken tooth; none for a missing tooth.
+/// The fault key that a kind's severity sets by default: the kind's
+/// [`FaultKindInfo::severity_key`] (None for `healthy`, a kind without one such as
+/// `missing_tooth`, or a name that is no kind).
 pub fn default_severity_key(kind: &str) -> Option<&'static str> {
-    match kind {
-        "stiffness_reduction" | "broken_tooth" => Some("fraction"),
-        "root_crack" => Some("depth_mm"),
-        "spall" | "chipped_tooth" => Some("length_mm"),
-        "pitting" => Some("area_fraction"),
-        _ => None,
-    }
+    FaultKindInfo::named(kind).and_then(|k| k.severity_key)
 }
 
 /// Whether a kind's fault entry takes its own `seed` (the random pits of `pitting`): each
 /// record then sets it to its derived fault seed.
 pub fn kind_takes_seed(kind: &str) -> bool {
-    kind == "pitting"
+    FaultKindInfo::named(kind).is_some_and(FaultKindInfo::takes_seed)
 }
 
 /// The kind of a label without a fault.
@@ -233,6 +228,15 @@ impl DatasetSpec {
                     key,
                     "is not a key path",
                     "write section.key",
+                ));
+            }
+            if key == "fault" || key.starts_with("fault.") {
+                return Err(invalid(
+                    &format!("seed_keys.{i}"),
+                    key,
+                    "a record's [[fault]] entry is its label's: the pits' seed of a kind that takes one (pitting) is \
+                     each record's fault seed (the fault_seed column), and the other kinds take no seed",
+                    "remove it",
                 ));
             }
             if self.signal.channel == "sensor" && key.starts_with("sensor.") {
@@ -346,22 +350,37 @@ fn check_label(i: usize, l: &LabelSpec) -> Result<(), InvalidKey> {
         }
         return Ok(());
     }
-    let severity_key = l.severity_key.as_deref().or(default_severity_key(&l.kind));
-    if severity_key.is_some() && l.severity.is_empty() {
-        return Err(invalid(
-            &key("severity"),
-            "(missing)",
-            &format!("a {} label needs its severity levels ({})", l.kind, severity_key.unwrap_or("")),
-            "give a list, e.g. severity = [0.5, 1.0, 2.0]",
-        ));
-    }
-    if severity_key.is_none() && !l.severity.is_empty() {
+    let Some(info) = FaultKindInfo::named(&l.kind) else {
+        let kinds: Vec<&str> = std::iter::once(HEALTHY).chain(FAULT_KINDS.iter().map(|k| k.name)).collect();
         return Err(invalid(
             &key("kind"),
             format!("\"{}\"", l.kind),
-            "has no default severity key (healthy, stiffness_reduction: fraction, root_crack: depth_mm, \
-             spall/chipped_tooth: length_mm, pitting: area_fraction, broken_tooth: fraction, missing_tooth: none)",
-            "check the spelling of the kind, or name the fault key the levels set with severity_key",
+            &format!("is not a label kind: {}", kinds.join(", ")),
+            "check the spelling of the kind",
+        ));
+    };
+    let severity = match &l.severity_key {
+        Some(k) => Some(check_severity_key(i, k, info)?),
+        None => info.default_severity(),
+    };
+    if let (Some(s), true) = (severity, l.severity.is_empty()) {
+        return Err(invalid(
+            &key("severity"),
+            "(missing)",
+            &format!("a {} label needs its severity levels (of {}, {})", l.kind, s.name, s.unit),
+            &format!("give a list, e.g. severity = [{:?}]", s.example),
+        ));
+    }
+    if severity.is_none() && !l.severity.is_empty() {
+        return Err(invalid(
+            &key("severity"),
+            "(given)",
+            &format!(
+                "kind = \"{}\" has no severity key, so its label has no levels (the kinds' severity keys: {})",
+                l.kind,
+                default_severity_list()
+            ),
+            &format!("remove severity: a {} label is one class, without levels", l.kind),
         ));
     }
     for (j, s) in l.severity.iter().enumerate() {
@@ -392,13 +411,85 @@ fn check_label(i: usize, l: &LabelSpec) -> Result<(), InvalidKey> {
             ));
         }
     }
-    if let Some(k) = severity_key.filter(|k| l.keys.contains_key(*k)) {
+    if let Some(k) = severity.map(|s| s.name).filter(|k| l.keys.contains_key(*k)) {
         return Err(invalid(
             &format!("label.{i}.keys.{k}"),
             "(given)",
             "the severity levels set this key",
             "remove it from keys",
         ));
+    }
+    check_label_keys(i, l, info, severity)
+}
+
+/// A label's `severity_key`: a key of its kind that a severity may set.
+fn check_severity_key(
+    i: usize,
+    name: &str,
+    info: &'static FaultKindInfo,
+) -> Result<&'static FaultKey, InvalidKey> {
+    let severities: Vec<String> = info.severity_keys().map(|k| format!("{} ({})", k.name, k.unit)).collect();
+    let takes = if severities.is_empty() { "none".to_string() } else { severities.join(", ") };
+    let rule = match info.key(name) {
+        Some(k) if k.severity => return Ok(k),
+        Some(_) => {
+            format!("is not a severity: each record draws the {} of its fault (the fault_seed column)", name)
+        }
+        None => {
+            let users = kinds_taking(name);
+            let owner = if users.is_empty() { String::new() } else { format!(" (a key of {users})") };
+            format!("is not a key of kind = \"{}\"{owner}", info.name)
+        }
+    };
+    let fix = match info.default_severity() {
+        Some(d) => format!("name one of them, or leave severity_key out for the default {}", d.name),
+        None => "leave severity_key and severity out: the kind has no severity".to_string(),
+    };
+    Err(invalid(
+        &format!("label.{i}.severity_key"),
+        format!("\"{name}\""),
+        &format!("{rule}; the severity keys of kind = \"{}\" are {takes}", info.name),
+        &fix,
+    ))
+}
+
+/// A label's `keys`: each a key of its kind (the pits' `seed` excepted: each record draws it),
+/// and every key the kind needs given (the severity key by the levels).
+fn check_label_keys(
+    i: usize,
+    l: &LabelSpec,
+    info: &FaultKindInfo,
+    severity: Option<&FaultKey>,
+) -> Result<(), InvalidKey> {
+    for (k, _) in &l.keys {
+        let path = format!("label.{i}.keys.{k}");
+        match info.key(k) {
+            None => return Err(foreign_key(&path, k, info)),
+            Some(key) if key.name == "seed" && info.takes_seed() => {
+                let rule = format!(
+                    "each record sets the seed of its {} fault to its own fault seed (the fault_seed column)",
+                    info.name
+                );
+                return Err(invalid(
+                    &path,
+                    "(given)",
+                    &rule,
+                    "remove it: the master seed decides every record's pits",
+                ));
+            }
+            Some(_) => {}
+        }
+    }
+    let set_by_levels = severity.map(|s| s.name);
+    for key in info.keys.iter().filter(|k| k.required) {
+        if Some(key.name) != set_by_levels && !l.keys.contains_key(key.name) {
+            return Err(invalid(
+                &format!("label.{i}.keys.{}", key.name),
+                "(missing)",
+                &format!("a {} needs {} ({}, {})", info.name, key.name, key.meaning, key.unit),
+                &format!("add it to the label's keys, e.g. keys = {{ {} = {:?} }}", key.name, key.example),
+            ));
+        }
     }
     Ok(())
 }

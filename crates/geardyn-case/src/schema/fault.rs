@@ -10,8 +10,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct FaultSection {
-    /// `stiffness_reduction`, `root_crack`, `spall`, `pitting`, `chipped_tooth`, `missing_tooth`
-    /// or `broken_tooth`.
+    /// The kind (the kinds and the keys each takes: [`super::FAULT_KINDS`]).
     pub kind: FaultKindName,
     /// `pinion` (default) or `gear`.
     #[serde(default = "default_fault_wheel")]
@@ -75,7 +74,7 @@ impl Default for ToothSelector {
     }
 }
 
-/// Names of the fault kinds.
+/// Names of the fault kinds (their keys, units and default severity keys: [`super::FAULT_KINDS`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FaultKindName {
@@ -93,21 +92,6 @@ pub enum FaultKindName {
     MissingTooth,
     /// The tooth broken at a fraction of its height.
     BrokenTooth,
-}
-
-impl FaultKindName {
-    /// The case-file name.
-    pub fn name(self) -> &'static str {
-        match self {
-            FaultKindName::StiffnessReduction => "stiffness_reduction",
-            FaultKindName::RootCrack => "root_crack",
-            FaultKindName::Spall => "spall",
-            FaultKindName::Pitting => "pitting",
-            FaultKindName::ChippedTooth => "chipped_tooth",
-            FaultKindName::MissingTooth => "missing_tooth",
-            FaultKindName::BrokenTooth => "broken_tooth",
-        }
-    }
 }
 
 /// `pinion` or `gear`.

@@ -5,6 +5,7 @@
 
 mod errors;
 mod fault;
+mod fault_kinds;
 mod friction;
 mod geometry;
 mod model;
@@ -20,6 +21,7 @@ use crate::error::InvalidKey;
 
 pub use errors::*;
 pub use fault::*;
+pub use fault_kinds::*;
 pub use friction::*;
 pub use geometry::*;
 pub use model::*;
