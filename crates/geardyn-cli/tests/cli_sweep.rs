@@ -39,6 +39,25 @@ fn rows(path: &Path) -> Vec<Vec<String>> {
 }
 
 #[test]
+fn a_sweep_whose_cases_all_fail_says_why_on_stderr() {
+    // Issue 30: every case fails, each for its own reason; the user reads them without the CSV.
+    let dir = tempfile::tempdir().unwrap();
+    let (code, _, stderr) = sweep_status(dir.path(), &["--vary", "operating.speed_rpm=-5,abc"]);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(stderr.contains("2 of the 2 cases") && stderr.contains("2 distinct reasons:"), "{stderr}");
+    let lines: Vec<&str> = stderr.lines().filter(|l| l.starts_with("  c00000")).collect();
+    assert_eq!(lines.len(), 2, "{stderr}");
+    assert!(
+        lines[0].starts_with("  c000000 (operating.speed_rpm=-5): ") && lines[0].contains("speed_rpm"),
+        "{stderr}"
+    );
+    assert!(
+        lines[1].starts_with("  c000001 (operating.speed_rpm=abc): ") && lines[1].contains("abc"),
+        "{stderr}"
+    );
+}
+
+#[test]
 fn the_product_runs_and_records_failures_without_stopping() {
     let dir = tempfile::tempdir().unwrap();
     let vary = ["--vary", "operating.speed_rpm=600,1200", "--vary", "fault.0.fraction=0.2,1.5"];
@@ -47,6 +66,12 @@ fn the_product_runs_and_records_failures_without_stopping() {
     // Any failed case makes the exit code non-zero (issue 10), with the count and where to look.
     assert_eq!(code, Some(1), "{stderr}");
     assert!(stderr.contains("2 of the 4 cases") && stderr.contains("`error` column"), "{stderr}");
+    // The one reason, on stderr with its first case and its key (issue 30).
+    assert!(
+        stderr.contains("the reason:\n  c000001 (operating.speed_rpm=600, fault.0.fraction=1.5)"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("and 1 more case: ") && stderr.contains("must lie in [0, 1)"), "{stderr}");
     let r = rows(&dir.path().join("results.csv"));
     assert_eq!(&r[0][..4], ["case_id", "status", "operating.speed_rpm", "fault.0.fraction"]);
     assert!(r[0].contains(&"dynamic_factor".to_string()) && r[0].contains(&"solver.rhs_calls".to_string()));

@@ -47,10 +47,20 @@ pub fn run(options: &SweepOptions, plot: Option<&Path>) -> CliResult<()> {
     if outcome.failed_rows > 0 {
         return Err(CliError::CasesFailed(format!(
             "{} of the {} cases in {} failed: their rows have status `failed` and the reason in the \
-             `error` column (the other rows are complete; a re-run resumes and keeps them)",
+             `error` column{}; {}:{}",
             outcome.failed_rows,
             outcome.rows,
-            crate::output::tidy(&outcome.results)
+            crate::output::tidy(&outcome.results),
+            if outcome.failed_rows < outcome.rows {
+                " (the other rows are complete; a re-run resumes and keeps them)"
+            } else {
+                ""
+            },
+            match outcome.reasons.len() {
+                1 => "the reason".to_string(),
+                n => format!("{n} distinct reasons"),
+            },
+            crate::sweep::reasons_text(&outcome.reasons)
         )));
     }
     Ok(())

@@ -57,6 +57,8 @@ pub struct SweepOutcome {
     pub rows: usize,
     /// Rows of the results file whose case failed (this run or an earlier one).
     pub failed_rows: usize,
+    /// The distinct reasons of those failures, in case order.
+    pub reasons: Vec<FailureReason>,
     /// The results file.
     pub results: PathBuf,
 }
@@ -118,7 +120,70 @@ pub fn run(
     progress.finish_and_clear();
     let (results, rows, failed_rows) = store.assemble(&planned, shard, &varies, columns)?;
     let failed = failed.into_inner();
-    Ok(SweepOutcome { ok: todo.len() - failed, failed, skipped, rows, failed_rows, results })
+    let reasons = distinct_reasons(&failed_rows);
+    let failed_rows = failed_rows.len();
+    Ok(SweepOutcome { ok: todo.len() - failed, failed, skipped, rows, failed_rows, reasons, results })
+}
+
+/// One reason some cases of a sweep failed: the error, how many cases gave it, and the first
+/// of them (its id and varied values).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FailureReason {
+    /// The error message of the `error` column.
+    pub error: String,
+    /// The cases that failed with it.
+    pub cases: usize,
+    /// The first of them.
+    pub first_id: String,
+    /// Its varied `(key, value)` pairs.
+    pub first_values: Vec<(String, String)>,
+}
+
+/// The distinct errors of failed rows (in the rows' order), each with its first case.
+pub fn distinct_reasons(failed: &[CaseResult]) -> Vec<FailureReason> {
+    let mut reasons: Vec<FailureReason> = Vec::new();
+    for r in failed {
+        let error = r.error.clone().unwrap_or_else(|| "(no reason recorded)".into());
+        match reasons.iter_mut().find(|x| x.error == error) {
+            Some(x) => x.cases += 1,
+            None => reasons.push(FailureReason {
+                error,
+                cases: 1,
+                first_id: r.id.clone(),
+                first_values: r.values.clone(),
+            }),
+        }
+    }
+    reasons
+}
+
+/// Most distinct failure reasons a sweep prints (the rest are in the `error` column).
+pub const REASONS_SHOWN: usize = 5;
+
+/// The reasons as lines for the terminal, the first [`REASONS_SHOWN`]: `  c000001
+/// (key=value): error` with the number of cases that share it.
+pub fn reasons_text(reasons: &[FailureReason]) -> String {
+    let mut out = String::new();
+    for r in reasons.iter().take(REASONS_SHOWN) {
+        let values: Vec<String> = r.first_values.iter().map(|(k, v)| format!("{k}={v}")).collect();
+        let more = match r.cases {
+            1 => String::new(),
+            n => format!(" and {} more case{}", n - 1, if n == 2 { "" } else { "s" }),
+        };
+        out.push_str(&format!(
+            "\n  {} ({}){more}: {}",
+            r.first_id,
+            values.join(", "),
+            r.error.trim_end().replace('\n', "; ")
+        ));
+    }
+    if reasons.len() > REASONS_SHOWN {
+        out.push_str(&format!(
+            "\n  … and {} more distinct reasons in the `error` column",
+            reasons.len() - REASONS_SHOWN
+        ));
+    }
+    out
 }
 
 /// A generous size of one case's result file (`cases/cNNNNNN.json`: id, values, 24 scalars),
@@ -251,6 +316,31 @@ mod tests {
         let expected: Vec<String> = (0..20).map(|i| format!("c{i:06}")).collect();
         assert_eq!(ids, expected, "every case once, in order");
         assert!(text.lines().next().unwrap().starts_with("case_id,status,pinion.teeth,pair.addendum_coef,"));
+    }
+
+    #[test]
+    fn the_distinct_reasons_name_their_first_case_and_count_the_others() {
+        let row = |i: usize, v: &str, error: &str| CaseResult {
+            index: i,
+            id: format!("c{i:06}"),
+            values: vec![("operating.speed_rpm".into(), v.into())],
+            status: "failed".into(),
+            error: Some(error.into()),
+            scalars: vec![],
+        };
+        let failed = [row(0, "-5", "negative"), row(1, "abc", "not a number"), row(2, "-6", "negative")];
+        let reasons = distinct_reasons(&failed);
+        assert_eq!(reasons.len(), 2);
+        assert_eq!((reasons[0].cases, reasons[0].first_id.as_str()), (2, "c000000"));
+        let text = reasons_text(&reasons);
+        assert_eq!(
+            text,
+            "\n  c000000 (operating.speed_rpm=-5) and 1 more case: negative\n  c000001 (operating.speed_rpm=abc): not a number"
+        );
+        let many: Vec<CaseResult> = (0..8).map(|i| row(i, &i.to_string(), &format!("reason {i}"))).collect();
+        let text = reasons_text(&distinct_reasons(&many));
+        assert_eq!(text.lines().count(), 1 + REASONS_SHOWN + 1, "{text}");
+        assert!(text.ends_with("… and 3 more distinct reasons in the `error` column"), "{text}");
     }
 
     #[test]

@@ -101,14 +101,14 @@ impl SweepDir {
     /// Writes the results CSV of the shard's finished cases, in case order. Columns:
     /// `case_id, status, <varied keys…>, <columns…>, error`: the same header for every shard,
     /// so shard files concatenate (without their first lines) into the whole. Returns
-    /// (path, rows, rows whose case failed).
+    /// (path, rows, the rows whose case failed).
     pub fn assemble(
         &self,
         planned: &[PlannedCase],
         shard: Shard,
         varies: &[Vary],
         columns: &[&str],
-    ) -> CliResult<(PathBuf, usize, usize)> {
+    ) -> CliResult<(PathBuf, usize, Vec<CaseResult>)> {
         let mut results = Vec::new();
         for case in planned.iter().filter(|c| shard.contains(c.index)) {
             if let Some(r) = self.load(&case.id)? {
@@ -131,8 +131,9 @@ impl SweepDir {
         let bytes = w.into_inner().expect("in-memory CSV");
         let path = self.results_path(shard);
         write_atomic(&path, &bytes)?;
-        let failed = results.iter().filter(|r| r.status != "ok").count();
-        Ok((path, results.len(), failed))
+        let rows = results.len();
+        let failed = results.into_iter().filter(|r| r.status != "ok").collect();
+        Ok((path, rows, failed))
     }
 }
 
@@ -215,7 +216,8 @@ mod tests {
         store.record(&result(&planned[0], false)).unwrap();
         assert!(store.is_done("c000002") && !store.is_done("c000001"));
         let (path, rows, failed) = store.assemble(&planned, Shard::ALL, &m.varies, &["dte_rms_m"]).unwrap();
-        assert_eq!((rows, failed), (2, 1));
+        assert_eq!((rows, failed.len()), (2, 1));
+        assert_eq!(failed[0].id, "c000000");
         let text = std::fs::read_to_string(path).unwrap();
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines[0], "case_id,status,a.b,dte_rms_m,error");
