@@ -158,6 +158,9 @@ pub fn results_header(varies: &[Vary], columns: &[&str]) -> Vec<String> {
 /// Simulates a case as `simulate` would (without its time series) and returns the summary
 /// scalars of its results row, or the error as one line.
 pub fn summary_row(case: &LoadedCase) -> Result<Vec<(String, f64)>, String> {
+    if case.case.is_train() {
+        return crate::train::train_summary_row(case);
+    }
     let run = prepare(case).and_then(|p| simulate(&p)).map_err(|e| e.to_string())?;
     Ok(run.summary.scalars().into_iter().filter_map(|(c, v)| Some((c.to_string(), v?))).collect())
 }

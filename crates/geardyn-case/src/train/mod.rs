@@ -17,7 +17,8 @@ use crate::schema::{invalid, Case, DriveName, OperatingSection, WheelSection};
 use crate::simulation::{run_options, RunContext};
 
 pub use run::{
-    simulate_train_observed, simulate_train_recorded, train_channels, train_row, MeshSummary, TrainSummary,
+    simulate_train_observed, simulate_train_recorded, train_channels, train_row, train_summary_row,
+    train_sweep_columns, MeshSummary, TrainSummary,
 };
 
 /// A train case built: the model and its run options.

@@ -214,3 +214,58 @@ pub fn simulate_train_recorded(p: &PreparedTrain) -> CaseResult<(TrainSummary, V
     .map_err(|e| e.err().unwrap_or(CaseError::Usage("the run stopped".into())))?;
     Ok((summary, columns))
 }
+
+/// The statistics of each mesh in a sweep's `results.csv`: `meshes.<name>.<stat>` (SPEC §5.5).
+const MESH_STATS: &[&str] = &[
+    "dte_m.mean",
+    "dte_m.rms",
+    "dte_m.peak_to_peak",
+    "mesh_force_n.mean",
+    "mesh_force_n.max",
+    "mesh_force_n.min",
+    "dynamic_factor",
+    "mesh_frequency_hz",
+];
+
+/// The summary columns of a train's sweep: `ratio`, then `meshes.<name>.<stat>` for every mesh
+/// and statistic, in mesh order (the mesh names as the case gives them).
+pub fn train_sweep_columns(case: &crate::schema::Case) -> Vec<String> {
+    let mut out = vec!["ratio".to_string()];
+    for m in &case.meshes {
+        let name = m.name.clone().unwrap_or_default();
+        out.extend(MESH_STATS.iter().map(|s| format!("meshes.{name}.{s}")));
+    }
+    out
+}
+
+impl TrainSummary {
+    /// The scalars of its sweep row, named as [`train_sweep_columns`] (`None`: no value, e.g.
+    /// the dynamic factor without a static force).
+    pub fn scalars(&self) -> Vec<(String, Option<f64>)> {
+        let mut out = vec![("ratio".to_string(), Some(self.ratio))];
+        for (name, m) in &self.meshes.0 {
+            let values = [
+                Some(m.dte_m.mean),
+                Some(m.dte_m.rms),
+                Some(m.dte_m.peak_to_peak),
+                Some(m.mesh_force_n.mean),
+                Some(m.mesh_force_n.max),
+                Some(m.mesh_force_n.min),
+                m.dynamic_factor,
+                Some(m.mesh_frequency_hz),
+            ];
+            out.extend(MESH_STATS.iter().zip(values).map(|(s, v)| (format!("meshes.{name}.{s}"), v)));
+        }
+        out
+    }
+}
+
+/// A train case's sweep row: simulated as `simulate` would, without its time series.
+pub fn train_summary_row(case: &crate::load::LoadedCase) -> Result<Vec<(String, f64)>, String> {
+    let p = super::prepare_train(case).map_err(|e| e.to_string())?;
+    let summary = simulate_train_observed(&p, |_| Ok::<(), ()>(())).map_err(|e| match e {
+        Ok(()) => "the run stopped".to_string(),
+        Err(e) => e.to_string(),
+    })?;
+    Ok(summary.scalars().into_iter().filter_map(|(c, v)| Some((c, v?))).collect())
+}

@@ -20,11 +20,27 @@ fn run_case(case: &Case, path: &Path) -> Result<Vec<(String, f64)>, String> {
 /// Runs the command and prints what it did; with `plot`, plots the results.
 pub fn run(options: &SweepOptions, plot: Option<&Path>) -> CliResult<()> {
     let preflight = |case: &Case, path: &Path| {
-        prepare(&LoadedCase { case: case.clone(), path: path.to_path_buf() }).map(|_| ())
+        let loaded = LoadedCase { case: case.clone(), path: path.to_path_buf() };
+        if case.is_train() {
+            return geardyn_case::prepare_train(&loaded).map(|_| ());
+        }
+        prepare(&loaded).map(|_| ())
     };
-    let outcome = sweep::run(options, SUMMARY_COLUMNS, &run_case, &preflight)?;
+    let base = geardyn_case::load::load_case(&options.case, &options.overrides)?;
+    // A gear train's rows: `ratio` and `meshes.<name>.<stat>` (SPEC §5.5).
+    let train_columns = base.case.is_train().then(|| geardyn_case::train::train_sweep_columns(&base.case));
+    let columns: Vec<&str> = match &train_columns {
+        Some(c) => c.iter().map(String::as_str).collect(),
+        None => SUMMARY_COLUMNS.to_vec(),
+    };
+    if plot.is_some() && train_columns.is_some() {
+        return Err(CliError::Case(geardyn_case::CaseError::Usage(
+            "--plot draws a pair's sweep; for a gear train read results.csv (columns meshes.<name>.<stat>)"
+                .into(),
+        )));
+    }
+    let outcome = sweep::run(options, &columns, &run_case, &preflight)?;
     if let Some(file) = plot {
-        let base = geardyn_case::load::load_case(&options.case, &options.overrides)?;
         let z1 = base.case.gear_pair()?.pinion.teeth;
         let keys: Vec<String> = options
             .varies

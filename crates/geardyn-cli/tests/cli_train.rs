@@ -1,0 +1,86 @@
+//! A gear train from the command line (issue 24), as a new user runs it: `simulate` writes the
+//! per-wheel and per-mesh columns and the summary's meshes, `--plot` both pictures, `modes` the
+//! train's modes, `sweep` one row per case with every mesh's statistics; a pair-only command
+//! and a broken train are refused naming the key.
+
+mod common;
+use common::*;
+
+const CASE: &str = "examples/two-stage.toml";
+
+#[test]
+fn simulate_writes_every_wheel_and_mesh() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let text = ok(&["simulate", CASE, "--out", out, "--plot", "--set", "simulation.duration_s=0.05"]);
+    assert!(text.contains("mesh s1 (p1 → g1") && text.contains("mesh s2 (p2 → g2"), "{text}");
+    let csv = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    for name in
+        ["t_s", "theta_p1_rad", "theta_g2_rad", "omega_p2_rad_s", "dte_s1_m", "dte_s2_m", "k_s2_n_per_m"]
+    {
+        assert!(header.contains(&name), "{name} missing from {header:?}");
+    }
+    let rows = csv.lines().count() - 1;
+    assert_eq!(rows, 2501, "0.05 s at 50 kHz, both ends");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["run"]["samples"].as_u64(), Some(2501));
+    assert!((summary["meshes"]["s2"]["mesh_frequency_hz"].as_f64().unwrap() - 250.0).abs() < 1e-9);
+    for picture in ["response.png", "response.svg", "spectrum.png", "spectrum.svg"] {
+        assert!(std::fs::metadata(dir.path().join(picture)).unwrap().len() > 1000, "{picture}");
+    }
+}
+
+#[test]
+fn modes_reports_the_whole_train() {
+    let j: serde_json::Value = serde_json::from_str(&ok(&["modes", CASE, "--json"])).unwrap();
+    assert_eq!(j["model"], "train");
+    let dofs = j["dof_names"].as_array().unwrap();
+    assert_eq!(dofs.len(), 4, "p1, g1, p2, g2 (the intermediate shaft is flexible): {dofs:?}");
+    assert_eq!(j["natural_frequencies_hz"].as_array().unwrap().len(), 3, "4 rotations less the rigid one");
+    let e = fails(&["modes", CASE, "--angle-deg", "3"]);
+    assert!(e.contains("--angle-deg"), "{e}");
+}
+
+#[test]
+fn a_sweep_of_a_train_has_every_mesh_in_its_rows() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep");
+    ok(&[
+        "sweep",
+        CASE,
+        "--vary",
+        "operating.speed_rpm=1000,2000",
+        "--set",
+        "simulation.duration_s=0.02",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    for name in
+        ["ratio", "meshes.s1.dte_m.peak_to_peak", "meshes.s2.dynamic_factor", "meshes.s2.mesh_frequency_hz"]
+    {
+        assert!(header.contains(&name), "{name} missing from {header:?}");
+    }
+    let f = header.iter().position(|h| *h == "meshes.s1.mesh_frequency_hz").unwrap();
+    let freqs: Vec<f64> = lines.map(|l| l.split(',').nth(f).unwrap().parse().unwrap()).collect();
+    // 25 teeth at 1000 and 2000 rpm.
+    assert_eq!(freqs.len(), 2);
+    assert!(
+        (freqs[0] - 1000.0 / 60.0 * 25.0).abs() < 1e-9 && (freqs[1] - 2000.0 / 60.0 * 25.0).abs() < 1e-9,
+        "{freqs:?}"
+    );
+}
+
+#[test]
+fn pair_only_commands_and_broken_trains_are_refused_with_the_key() {
+    let e = fails(&["ste", CASE]);
+    assert!(e.contains("a gear train runs with simulate"), "{e}");
+    let e = fails(&["simulate", CASE, "--out", "/tmp/never", "--set", "mesh.0.wheels=[\"p1\", \"x\"]"]);
+    assert!(e.contains("mesh.0.wheels") && e.contains("x"), "{e}");
+    let e = fails(&["simulate", CASE, "--out", "/tmp/never", "--set", "operating.drive_wheel=\"g9\""]);
+    assert!(e.contains("operating.drive_wheel"), "{e}");
+}
