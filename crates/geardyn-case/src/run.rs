@@ -288,7 +288,7 @@ fn make_summary(
 /// force F_s over F_s (max F / F_s for a load on the drive flanks, min F / F_s for a negative
 /// load on the back flanks); `None` without a static force (ISO 6336-1 §6 defines K_v for a
 /// transmitted load).
-fn dynamic_factor(force: &Running, static_force: f64) -> Option<f64> {
+pub(crate) fn dynamic_factor(force: &Running, static_force: f64) -> Option<f64> {
     if static_force > 0.0 {
         Some(force.max() / static_force)
     } else if static_force < 0.0 {

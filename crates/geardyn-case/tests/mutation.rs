@@ -165,6 +165,9 @@ const SECTIONS: [&str; 17] = [
     "driveline",
     "sensor",
     "wear",
+    "wheel",
+    "mesh",
+    "shaft",
 ];
 
 /// Whether an error message names what is wrong: a case key path (`section.key`, e.g.
@@ -194,6 +197,9 @@ fn exercise(text: &str) -> Result<(), String> {
         Ok(l) => l,
         Err(e) => return check(Err(e)),
     };
+    if loaded.case.is_train() {
+        return exercise_train(loaded, check);
+    }
     check(geometry_report(&loaded).map(|_| ()))?;
     let Ok(geometry) = build_geometry(&loaded) else { return Ok(()) };
     if let Ok(options) = loaded.case.stiffness_options(&loaded, &geometry) {
@@ -222,6 +228,25 @@ fn exercise(text: &str) -> Result<(), String> {
         return Ok(());
     }
     check(simulate(&p).map(|_| ()))
+}
+
+/// A gear-train mutant (SPEC §5.5): assembled, and run for 2 ms when that is small.
+fn exercise_train(
+    loaded: LoadedCase,
+    check: impl Fn(Result<(), CaseError>) -> Result<(), String>,
+) -> Result<(), String> {
+    let short = ["simulation.duration_s=0.002".to_string(), "simulation.settle_revolutions=0.0".to_string()];
+    let loaded = loaded.with_set(&short).unwrap_or(loaded);
+    let p = match geardyn_case::prepare_train(&loaded) {
+        Ok(p) => p,
+        Err(e) => return check(Err(e)),
+    };
+    let samples = p.run.grid().map_or(u64::MAX, |g| g.count);
+    let steps = (p.run.settle + p.run.duration) * p.model.meshes[0].pair.natural_frequency() * 20.0;
+    if samples > 5_000 || steps > 50_000.0 {
+        return Ok(());
+    }
+    check(geardyn_case::train::simulate_train_recorded(&p).map(|_| ()))
 }
 
 #[test]

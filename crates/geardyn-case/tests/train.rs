@@ -23,10 +23,11 @@ fn train(text: &str, sets: &[&str]) -> Result<PreparedTrain, CaseError> {
     prepare_train(&loaded)
 }
 
-fn column(p: &PreparedTrain, rows: &[Vec<f64>], name: &str) -> Vec<f64> {
+/// A channel of a recorded train run (one vector per column of `train_channels`).
+fn column(p: &PreparedTrain, columns: &[Vec<f64>], name: &str) -> Vec<f64> {
     let i =
         train_channels(p).iter().position(|c| c.name == name).unwrap_or_else(|| panic!("no column {name}"));
-    rows.iter().map(|r| r[i]).collect()
+    columns[i].clone()
 }
 
 fn mean(v: &[f64]) -> f64 {

@@ -163,6 +163,14 @@ pub(crate) fn check_train(case: &Case) -> CaseResult<Names> {
     };
     let drive = wheel_key("operating.drive_wheel", &case.operating.drive_wheel)?;
     let load = wheel_key("operating.load_wheel", &case.operating.load_wheel)?;
+    if load == drive {
+        return Err(bad(
+            "operating.load_wheel",
+            &load,
+            "the load acts on the wheel the drive turns",
+            "name the wheel at the far end of the train",
+        ));
+    }
     Ok(Names { wheels, meshes, shafts, drive, load })
 }
 

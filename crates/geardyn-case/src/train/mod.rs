@@ -373,6 +373,28 @@ fn mesh_operating(case: &Case, names: &check::Names) -> CaseResult<Vec<Operating
             }
         }
     }
+    for (m, entry) in case.meshes.iter().enumerate() {
+        let (a, b) = (index(&entry.wheels[0]), index(&entry.wheels[1]));
+        if speed[a].is_nan() && !speed[b].is_nan() {
+            return Err(bad(
+                &format!("mesh.{m}.wheels"),
+                format!("{:?}", entry.wheels),
+                &format!(
+                    "the driving wheel comes first: the power reaches this mesh through {}",
+                    entry.wheels[1]
+                ),
+                "swap the two names",
+            ));
+        }
+    }
+    if let Some(i) = speed.iter().position(|s| s.is_nan()) {
+        return Err(bad(
+            &format!("wheel.{i}.name"),
+            &names.wheels[i],
+            "this wheel is not connected to the drive's wheel by meshes and shafts",
+            "add the [[mesh]] or [[shaft]] that joins it",
+        ));
+    }
     let mut on_path = vec![false; n];
     let mut w = Some(index(&names.load));
     while let Some(i) = w {
@@ -386,10 +408,14 @@ fn mesh_operating(case: &Case, names: &check::Names) -> CaseResult<Vec<Operating
         .map(|m| {
             let (a, b) = (index(&m.wheels[0]), index(&m.wheels[1]));
             let loaded = on_path[a] && on_path[b];
+            // A constant torque: the pair's own drive is not used by the train (its drive is
+            // the top level's), and a motor's checks would refuse an unloaded mesh.
             OperatingSection {
                 speed_rpm: Some(speed[a]),
                 torque_nm: Some(if loaded { power / speed[a] } else { 0.0 }),
                 load_torque_nm: None,
+                drive: DriveName::Torque,
+                motor_slip: None,
                 ..top.clone()
             }
         })

@@ -174,7 +174,7 @@ pub fn simulate_train_observed<E>(
                     min: force[m].min(),
                     static_force,
                 },
-                dynamic_factor: (static_force > 0.0).then(|| force[m].max() / static_force),
+                dynamic_factor: crate::run::dynamic_factor(&force[m], static_force),
                 mesh_frequency_hz: model.mesh_frequency(m),
                 ratio: rb / ra,
                 wheels: mesh.wheels.clone(),

@@ -13,4 +13,5 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("run-up.toml", include_str!("../../../../examples/run-up.toml")),
     ("tip-relief.toml", include_str!("../../../../examples/tip-relief.toml")),
     ("wear.toml", include_str!("../../../../examples/wear.toml")),
+    ("two-stage.toml", include_str!("../../../../examples/two-stage.toml")),
 ];
