@@ -147,7 +147,7 @@ fn mutate_text(rng: &mut Rng, text: &str) -> String {
 }
 
 /// Sections of a case: a key path starts with one of them.
-const SECTIONS: [&str; 17] = [
+const SECTIONS: [&str; 20] = [
     "pair",
     "pinion",
     "gear",
