@@ -176,3 +176,13 @@ pub fn _sweep_case(
 pub fn sweep_columns() -> Vec<&'static str> {
     SUMMARY_COLUMNS.to_vec()
 }
+
+/// The summary columns of a sweep of `case`: the pair's [`SUMMARY_COLUMNS`], or a gear train's
+/// `ratio` and `meshes.<name>.<stat>` (the CLI's results.csv for the same case).
+#[pyfunction]
+pub fn _sweep_columns(case: &PyCase) -> Vec<String> {
+    if case.loaded.case.is_train() {
+        return geardyn_case::train::train_sweep_columns(&case.loaded.case);
+    }
+    SUMMARY_COLUMNS.iter().map(|c| c.to_string()).collect()
+}

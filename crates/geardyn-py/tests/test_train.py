@@ -35,3 +35,16 @@ def test_a_mesh_naming_an_unknown_wheel_is_a_case_error():
     with pytest.raises(gd.CaseError) as e:
         gd.simulate(case)
     assert e.value.key == "mesh.1.wheels"
+
+
+def test_a_sweep_of_a_train_has_the_cli_columns(cli, tmp_path):
+    case = gd.Case.from_file(TWO_STAGE).with_set({"simulation.duration_s": 0.02})
+    df = gd.sweep(case, {"operating.speed_rpm": [1000.0, 2000.0]}, jobs=2)
+    assert list(df["status"]) == ["ok", "ok"]
+    assert "meshes.s2.dte_m.peak_to_peak" in df.columns and "ratio" in df.columns
+    # 25 teeth at 1000 and 2000 rpm.
+    assert list(df["meshes.s1.mesh_frequency_hz"]) == pytest.approx([1000 / 60 * 25, 2000 / 60 * 25], rel=1e-12)
+    cli("sweep", TWO_STAGE, "--vary", "operating.speed_rpm=1000.0,2000.0", "--set", "simulation.duration_s=0.02",
+        "--out", tmp_path / "s")
+    header = (tmp_path / "s" / "results.csv").read_text().splitlines()[0].split(",")
+    assert list(df.columns) == header

@@ -38,7 +38,18 @@ pub fn run(
     Ok(())
 }
 
-/// One line per mode: frequency, mesh energy share, the shape.
+/// The header and one line per mode: frequency, mesh energy share, the shape.
+fn mode_rows(dofs: &[impl AsRef<str>], hz: &[f64], mesh_energy: &[f64], shapes: &[Vec<f64>]) -> String {
+    let names: Vec<&str> = dofs.iter().map(AsRef::as_ref).collect();
+    let mut out = format!("{:>4} {:>12} {:>8}  shape ({})\n", "mode", "f (Hz)", "mesh E", names.join(", "));
+    for (i, f) in hz.iter().enumerate() {
+        let shape: Vec<String> = shapes[i].iter().map(|v| format!("{v:+.3}")).collect();
+        out.push_str(&format!("{:>4} {:>12.2} {:>8.3}  {}\n", i + 1, f, mesh_energy[i], shape.join(" ")));
+    }
+    out
+}
+
+/// The model line and the modes' table.
 fn table(r: &ModesReport) -> String {
     let m = &r.modes;
     let mut out = format!(
@@ -49,23 +60,12 @@ fn table(r: &ModesReport) -> String {
         r.mesh_frequency_hz,
         r.pinion_speed_rpm
     );
-    out.push_str(&format!(
-        "{:>4} {:>12} {:>8}  shape ({})\n",
-        "mode",
-        "f (Hz)",
-        "mesh E",
-        m.dof_names.join(", ")
+    out.push_str(&mode_rows(
+        &m.dof_names,
+        &m.natural_frequencies_hz,
+        &m.mesh_strain_energy_fraction,
+        &m.mode_shapes,
     ));
-    for (i, f) in m.natural_frequencies_hz.iter().enumerate() {
-        let shape: Vec<String> = m.mode_shapes[i].iter().map(|v| format!("{v:+.3}")).collect();
-        out.push_str(&format!(
-            "{:>4} {:>12.2} {:>8.3}  {}\n",
-            i + 1,
-            f,
-            m.mesh_strain_energy_fraction[i],
-            shape.join(" ")
-        ));
-    }
     out
 }
 
@@ -132,23 +132,13 @@ fn train_modes(
                 line.name, line.mesh_frequency_hz, line.orders_per_drive_revolution
             ));
         }
-        out.push_str(&format!(
-            "\n{:>4} {:>12} {:>8}  shape ({})\n",
-            "mode",
-            "f (Hz)",
-            "mesh E",
-            m.dof_names.join(", ")
+        out.push('\n');
+        out.push_str(&mode_rows(
+            &m.dof_names,
+            &m.natural_frequencies_hz,
+            &m.mesh_strain_energy_fraction,
+            &m.mode_shapes,
         ));
-        for (i, f) in m.natural_frequencies_hz.iter().enumerate() {
-            let shape: Vec<String> = m.mode_shapes[i].iter().map(|v| format!("{v:+.3}")).collect();
-            out.push_str(&format!(
-                "{:>4} {:>12.2} {:>8.3}  {}\n",
-                i + 1,
-                f,
-                m.mesh_strain_energy_fraction[i],
-                shape.join(" ")
-            ));
-        }
         print_stdout(&out);
     }
     if let Some(p) = plot {

@@ -62,15 +62,15 @@ def _cell(text: str) -> Any:
 
 
 def _results_frame(plan: Sequence[Tuple[int, str, Sequence[Tuple[str, str]]]], keys: Sequence[str],
-                   results: Sequence[Dict[str, Any]]) -> Any:
+                   results: Sequence[Dict[str, Any]], scalars: Sequence[str]) -> Any:
     import pandas as pd
 
-    columns = ["case_id", "status", *keys, *_geardyn.SWEEP_COLUMNS, "error"]
+    columns = ["case_id", "status", *keys, *scalars, "error"]
     rows = []
     for (_, case_id, values), result in zip(plan, results):
         row: Dict[str, Any] = {"case_id": case_id, "status": result["status"]}
         row.update({k: _cell(v) for k, v in values})
-        row.update({c: result["scalars"].get(c, math.nan) for c in _geardyn.SWEEP_COLUMNS})
+        row.update({c: result["scalars"].get(c, math.nan) for c in scalars})
         row["error"] = result["error"]
         rows.append(row)
     return pd.DataFrame(rows, columns=columns)
@@ -105,4 +105,5 @@ def sweep(case: Any, vary: Mapping[str, VaryValues], jobs: Optional[int] = None,
     else:
         futures = [executor.submit(run_case, case, *planned) for planned in plan]
         results = [f.result() for f in futures]
-    return _results_frame(plan, keys, results)
+    # A pair's summary columns, or a gear train's `ratio` and `meshes.<name>.<stat>`.
+    return _results_frame(plan, keys, results, _geardyn._sweep_columns(case))
