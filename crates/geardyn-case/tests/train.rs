@@ -87,6 +87,27 @@ fn a_train_of_one_mesh_is_the_pair() {
 }
 
 #[test]
+fn a_train_of_one_mesh_with_exact_sign_friction_is_the_pair() {
+    // Coulomb μ = 0.06 with the exact friction direction: v_s reverses at the pitch point, a
+    // located state event of every pair, in the train as in the pair.
+    let friction = ["friction.model=\"coulomb\"", "friction.coefficient=0.06"];
+    let train_case = train(PAIR_AS_TRAIN, &friction).unwrap();
+    let (summary, columns) = simulate_train_recorded(&train_case).unwrap();
+    assert!(summary.solver.state_events > 0, "the reversals are state events: {:?}", summary.solver);
+    let dte_train = column(&train_case, &columns, "dte_m_m");
+    let mut sets: Vec<String> = friction.iter().map(|s| s.to_string()).collect();
+    sets.push("simulation.revolutions=2".into());
+    let pair = LoadedCase::from_file(root().join("examples/paper.toml"), &sets).unwrap();
+    let (run, recording) = geardyn_case::simulate_recorded(&geardyn_case::prepare(&pair).unwrap()).unwrap();
+    assert_eq!(summary.solver.state_events, run.summary.solver.stats.state_events, "the same events");
+    let dte_pair = recording.get("dte_m").unwrap();
+    let p2p =
+        dte_pair.iter().cloned().fold(f64::MIN, f64::max) - dte_pair.iter().cloned().fold(f64::MAX, f64::min);
+    let worst = dte_train.iter().zip(dte_pair).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-4 * p2p, "train vs pair DTE with friction differ by {worst:e} m (p-p {p2p:e})");
+}
+
+#[test]
 fn each_mesh_deflects_by_its_static_force_over_its_stiffness() {
     let p = prepare_train(&example(&["shaft.0.torsional_stiffness_nm_per_rad=1e7"])).unwrap();
     let (summary, rows) = simulate_train_recorded(&p).unwrap();
@@ -201,8 +222,4 @@ fn a_train_that_does_not_assemble_is_a_keyed_error() {
     assert_eq!(error_key(&looped, &[]), "shaft.1");
     let pair_keys = format!("{text}\n[pair]\nmodule_mm = 3.0\n");
     assert_eq!(error_key(&pair_keys, &[]), "pair");
-    assert_eq!(
-        error_key(&text, &["friction.model=\"coulomb\"", "friction.coefficient=0.05"]),
-        "friction.smoothing_velocity_m_s"
-    );
 }

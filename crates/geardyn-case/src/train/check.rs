@@ -6,7 +6,7 @@ use geardyn::Geometry;
 
 use super::bad;
 use crate::error::CaseResult;
-use crate::schema::{Case, FrictionModelName, MeshEntry, PairSection, WheelSection};
+use crate::schema::{Case, MeshEntry, PairSection, WheelSection};
 
 /// The names of a train's entries (shafts without a name get `shaft<i>`).
 pub(crate) struct Names {
@@ -93,7 +93,6 @@ pub(crate) fn check_train(case: &Case) -> CaseResult<Names> {
     for (m, entry) in case.meshes.iter().enumerate() {
         meshes.push(check_name(&format!("mesh.{m}.name"), entry.name.as_ref(), &meshes, "[[mesh]]")?);
         check_wheel_refs(&format!("mesh.{m}.wheels"), &entry.wheels, &wheels)?;
-        check_friction(entry, m, case)?;
     }
     let mut shafts = Vec::new();
     for (i, s) in case.shafts.iter().enumerate() {
@@ -190,25 +189,6 @@ fn unsupported(case: &Case) -> CaseResult<()> {
         if given {
             return Err(bad(key, "(given)", rule, "remove the key for a train case"));
         }
-    }
-    Ok(())
-}
-
-/// Exact-sign flank friction needs its direction tracked per pair (state events the train does
-/// not locate yet): a train takes friction with the smoothed direction.
-fn check_friction(entry: &MeshEntry, m: usize, case: &Case) -> CaseResult<()> {
-    let (f, key) = match &entry.friction {
-        Some(f) => (f, format!("mesh.{m}.friction.smoothing_velocity_m_s")),
-        None => (&case.friction, "friction.smoothing_velocity_m_s".to_string()),
-    };
-    if f.model != FrictionModelName::None && f.smoothing_velocity_m_s.is_none() {
-        return Err(bad(
-            &key,
-            "(missing)",
-            "flank friction in a train reverses through the smoothed direction tanh(v_s/v_ε) (the exact \
-             sign's located reversals are built for the pair only so far)",
-            "add smoothing_velocity_m_s = 0.01, or use model = \"none\"",
-        ));
     }
     Ok(())
 }

@@ -15,8 +15,9 @@
 //! angle) — the pair's [`TorsionalModel`] built for it, whose pair forces
 //! ([`super::MeshElement::pair_forces`]), transmission error and contact logic
 //! ([`super::pair_contact`]) the train calls with that mesh's rotations. The integrator lands on
-//! the earliest event of any mesh ([`crate::solver::EventSystem::landing`]); contact loss is a
-//! state event per mesh.
+//! the earliest event of any mesh ([`crate::solver::EventSystem::landing`]); contact loss and,
+//! with the exact friction direction, each pair's slip reversal and sticking ([`sliding`]) are
+//! state events per mesh.
 //!
 //! A new element kind is a field of [`TrainModel`] and a term of its torque sum in
 //! [`rhs`] (`TrainModel::torques`); its linearisation goes into [`modes`].
@@ -29,6 +30,7 @@ mod build;
 pub mod modes;
 mod rhs;
 mod sample;
+mod sliding;
 
 use crate::error::{Error, Result};
 use crate::mesh::MAX_PAIRS;

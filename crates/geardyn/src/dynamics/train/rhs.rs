@@ -81,7 +81,7 @@ impl TrainModel {
     }
 
     /// The accelerations of every coordinate into `dy[n..2n]` (a prescribed drive speed holds
-    /// its coordinate's at 0).
+    /// its coordinate's at 0), sticking pairs held ([`Self::hold_sticking_pairs`]).
     #[inline(always)]
     pub(crate) fn accelerations(
         &self,
@@ -89,6 +89,20 @@ impl TrainModel {
         mode: &TrainMode,
         dy: &mut [f64],
         meshes: &mut [MeshForces; MAX_TRAIN_MESHES],
+    ) -> (f64, f64) {
+        self.accelerations_with(y, mode, dy, meshes, true)
+    }
+
+    /// [`Self::accelerations`]; with `hold` false a sticking pair carries no friction (λ = 0:
+    /// the A of [`crate::dynamics::sliding`]).
+    #[inline(always)]
+    pub(crate) fn accelerations_with(
+        &self,
+        y: &[f64],
+        mode: &TrainMode,
+        dy: &mut [f64],
+        meshes: &mut [MeshForces; MAX_TRAIN_MESHES],
+        hold: bool,
     ) -> (f64, f64) {
         let n = self.coordinate_count();
         let (head, tail) = dy.split_at_mut(n);
@@ -100,6 +114,9 @@ impl TrainModel {
             tail[self.drive_coordinate] = 0.0;
         }
         head.copy_from_slice(&y[n..2 * n]);
+        if hold && meshes[..self.meshes.len()].iter().any(|f| f.pairs.sticking) {
+            self.hold_sticking_pairs(y, mode, dy, meshes);
+        }
         torques
     }
 
@@ -187,14 +204,32 @@ impl<const N: usize> EventSystem<N> for TrainModel {
         self.modes_at(y, Some(&mode))
     }
 
+    /// The smallest of every mesh's contact margin and, with the exact friction direction, of
+    /// its pairs' sliding margins, m.
     fn mode_margin(&self, _t: f64, y: &[f64; N], mode: TrainMode) -> f64 {
-        self.mesh_margins(y, &mode)[..mode.len].iter().fold(f64::INFINITY, |a, b| a.min(*b))
+        let contact = self.mesh_margins(y, &mode)[..mode.len].iter().fold(f64::INFINITY, |a, b| a.min(*b));
+        if !self.tracks_sliding(&mode) {
+            return contact;
+        }
+        let sliding = self.sliding_margins(y, &mode);
+        sliding[..mode.len].iter().flatten().fold(contact, |a, b| a.min(*b))
     }
 
-    /// The mesh whose contact margin is nearest zero changes contact.
+    /// The state event that ended `mode` is the margin nearest zero: a pair's sliding (it slips
+    /// the other way or sticks) or a mesh's contact (flanks part or meet).
     fn next_mode(&self, _t: f64, y: &[f64; N], mode: TrainMode) -> TrainMode {
         let margins = self.mesh_margins(y, &mode);
         let m = (0..mode.len).min_by(|a, b| margins[*a].total_cmp(&margins[*b])).unwrap_or(0);
+        if self.tracks_sliding(&mode) {
+            let sliding = self.sliding_margins(y, &mode);
+            let ended = (0..mode.len)
+                .flat_map(|k| (0..mode.meshes[k].len).map(move |j| (k, j)))
+                .filter(|&(k, j)| sliding[k][j] < margins[m])
+                .min_by(|a, b| sliding[a.0][a.1].total_cmp(&sliding[b.0][b.1]));
+            if let Some((k, j)) = ended {
+                return self.after_sliding_event(y, mode, k, j);
+            }
+        }
         let rot = self.rotations(y, m);
         let pair = &self.meshes[m].pair;
         let mut out = mode;
