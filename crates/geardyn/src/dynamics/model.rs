@@ -364,15 +364,7 @@ impl TorsionalModel {
         free.pairs[j].sliding = Sliding::Stick;
         let forces = self.forces(t, y, mode.segment.mesh_angle(y[0]), &free, false);
         let rate = self.sliding_rate(&forces, y, j);
-        let next = match mode.pairs[j].sliding {
-            Sliding::Stick if rate.free >= 0.0 => Sliding::Forward,
-            Sliding::Stick => Sliding::Backward,
-            slipping => match rate.after_zero() {
-                same if same == slipping && slipping == Sliding::Forward => Sliding::Backward,
-                same if same == slipping => Sliding::Forward,
-                other => other,
-            },
-        };
+        let next = rate.after_event(mode.pairs[j].sliding);
         let mut out = mode;
         out.pairs[j].sliding = next;
         out

@@ -65,6 +65,21 @@ impl SlidingRate {
             Sliding::Backward
         }
     }
+
+    /// The state a pair in state `ended` enters at the state event that ended it: from
+    /// slipping, [`Self::after_zero`] (the other slip direction if rounding returns the same);
+    /// from sticking, slip with λ = sgn A. The rate is taken with the pair's friction left out.
+    pub fn after_event(&self, ended: Sliding) -> Sliding {
+        match ended {
+            Sliding::Stick if self.free >= 0.0 => Sliding::Forward,
+            Sliding::Stick => Sliding::Backward,
+            slipping => match self.after_zero() {
+                same if same == slipping && slipping == Sliding::Forward => Sliding::Backward,
+                same if same == slipping => Sliding::Forward,
+                other => other,
+            },
+        }
+    }
 }
 
 /// The margin of a sliding state, m: λ v_s/ω_n while slipping, (1 − |A/B|) v_ref/ω_n while

@@ -128,15 +128,7 @@ impl TrainModel {
         free_mode.meshes[m].pairs[j].sliding = Sliding::Stick;
         let (dy, free) = self.free_accelerations(y, &free_mode);
         let rate = self.sliding_rate(y, &dy, &free[m], m, j);
-        let next = match mode.meshes[m].pairs[j].sliding {
-            Sliding::Stick if rate.free >= 0.0 => Sliding::Forward,
-            Sliding::Stick => Sliding::Backward,
-            slipping => match rate.after_zero() {
-                same if same == slipping && slipping == Sliding::Forward => Sliding::Backward,
-                same if same == slipping => Sliding::Forward,
-                other => other,
-            },
-        };
+        let next = rate.after_event(mode.meshes[m].pairs[j].sliding);
         let mut out = mode;
         out.meshes[m].pairs[j].sliding = next;
         out
