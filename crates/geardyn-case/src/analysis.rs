@@ -85,6 +85,10 @@ pub struct AnalysisSummary {
     pub first_sample: Option<usize>,
     /// Why indicators are missing or null.
     pub warnings: Vec<String>,
+    /// In a gear train: the wheel whose revolutions the analysis follows (a pair's: the pinion,
+    /// not written).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wheel: Option<String>,
 }
 
 /// Default of [`AnalysisSummary::max_revolutions`] (and of `[analysis] max_revolutions`).
@@ -184,9 +188,8 @@ pub struct RunAnalyzer {
     skip: usize,
 }
 
-/// The settings of a case's analysis (before any sample): from the `[analysis]` section, the
-/// geometry and the run's sample rate.
-pub fn settings(section: &AnalysisSection, p: &Prepared) -> CaseResult<AnalysisSummary> {
+/// The checks of `[analysis]` that need no model: the noise RMS and the revolutions kept.
+pub(crate) fn check_section(section: &AnalysisSection) -> CaseResult<()> {
     let noise = section.sensor_noise_rms_m;
     if !(noise.is_finite() && noise >= 0.0) {
         return Err(crate::schema::invalid(
@@ -215,6 +218,23 @@ pub fn settings(section: &AnalysisSection, p: &Prepared) -> CaseResult<AnalysisS
         )
         .into());
     }
+    Ok(())
+}
+
+/// The settings of a case's analysis (before any sample): from the `[analysis]` section, the
+/// geometry and the run's sample rate.
+pub fn settings(section: &AnalysisSection, p: &Prepared) -> CaseResult<AnalysisSummary> {
+    check_section(section)?;
+    if let Some(w) = section.wheel.as_deref().filter(|&w| w != "pinion") {
+        return Err(crate::schema::invalid(
+            "analysis.wheel",
+            w,
+            "names the wheel a gear train's analysis follows; a pair's analysis follows the pinion",
+            "remove the key (it is for [[wheel]] cases)",
+        )
+        .into());
+    }
+    let noise = section.sensor_noise_rms_m;
     let kin = &p.model.mesh.kinematics;
     let shaft_hz = p.model.nominal_speed / TAU;
     let faulty_tooth = p.faulty_pinion_teeth.first().copied();
@@ -256,6 +276,7 @@ pub fn settings(section: &AnalysisSection, p: &Prepared) -> CaseResult<AnalysisS
         max_revolutions: section.max_revolutions,
         first_sample: None,
         warnings,
+        wheel: None,
     })
 }
 
@@ -271,7 +292,12 @@ fn gcd(a: u32, b: u32) -> u32 {
 /// Pinion angle θ1 (rad, in [0, 2π)) at which pinion tooth `t` passes the pitch point: pair k
 /// enters at k φ_p and reaches s_P after (s_P − s_A)/rb1 (crate `mesh` conventions).
 fn tooth_angle(p: &Prepared, tooth: u32) -> f64 {
-    let kin = &p.model.mesh.kinematics;
+    pitch_point_angle(&p.model.mesh.kinematics, tooth)
+}
+
+/// Angle θ1 of a mesh's driving wheel (rad, in [0, 2π)) at which its tooth `tooth` passes the
+/// pitch point: pair k enters at k φ_p and reaches s_P after (s_P − s_A)/rb1.
+pub(crate) fn pitch_point_angle(kin: &geardyn::mesh::MeshKinematics, tooth: u32) -> f64 {
     (f64::from(tooth) * kin.angular_pitch + (kin.s_p - kin.s_a) / kin.rb1).rem_euclid(2.0 * PI)
 }
 

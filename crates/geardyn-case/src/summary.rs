@@ -337,7 +337,8 @@ pub const SUMMARY_COLUMNS: &[&str] = &[
 impl Summary {
     /// The values of [`SUMMARY_COLUMNS`], in that order, read from the typed summary.
     pub fn scalars(&self) -> Vec<(&'static str, Option<f64>)> {
-        let i = self.indicators.as_ref();
+        let [rms, peak, crest, kurtosis, fm0, fm4, m6a, m8a, na4, energy] =
+            indicator_values(self.indicators.as_ref());
         let values = [
             Some(self.dte_m.mean),
             Some(self.dte_m.rms),
@@ -348,16 +349,16 @@ impl Summary {
             self.dynamic_factor,
             Some(self.stiffness.mean_n_per_m),
             Some(self.stiffness.max_reduction_percent),
-            i.map(|i| i.rms),
-            i.map(|i| i.peak),
-            i.and_then(|i| i.crest_factor),
-            i.and_then(|i| i.kurtosis),
-            i.and_then(|i| i.fm0),
-            i.and_then(|i| i.fm4),
-            i.and_then(|i| i.m6a),
-            i.and_then(|i| i.m8a),
-            i.and_then(|i| i.na4),
-            i.and_then(|i| i.energy_ratio),
+            rms,
+            peak,
+            crest,
+            kurtosis,
+            fm0,
+            fm4,
+            m6a,
+            m8a,
+            na4,
+            energy,
             Some(self.solver.stats.steps as f64),
             Some(self.solver.stats.rejected_steps as f64),
             Some(self.solver.stats.rhs_calls as f64),
@@ -366,4 +367,21 @@ impl Summary {
         ];
         SUMMARY_COLUMNS.iter().copied().zip(values).collect()
     }
+}
+
+/// The indicators of [`SUMMARY_COLUMNS`] (`indicators.rms` … `indicators.energy_ratio`), in
+/// that order (`None` without indicators or where one is undefined).
+pub(crate) fn indicator_values(i: Option<&geardyn::signal::Indicators>) -> [Option<f64>; 10] {
+    [
+        i.map(|i| i.rms),
+        i.map(|i| i.peak),
+        i.and_then(|i| i.crest_factor),
+        i.and_then(|i| i.kurtosis),
+        i.and_then(|i| i.fm0),
+        i.and_then(|i| i.fm4),
+        i.and_then(|i| i.m6a),
+        i.and_then(|i| i.m8a),
+        i.and_then(|i| i.na4),
+        i.and_then(|i| i.energy_ratio),
+    ]
 }

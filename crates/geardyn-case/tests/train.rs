@@ -223,3 +223,86 @@ fn a_train_that_does_not_assemble_is_a_keyed_error() {
     let pair_keys = format!("{text}\n[pair]\nmodule_mm = 3.0\n");
     assert_eq!(error_key(&pair_keys, &[]), "pair");
 }
+
+#[test]
+fn a_train_of_one_mesh_has_the_pairs_indicators() {
+    // The seed's 10 % stiffness reduction on pinion tooth 0 (examples/paper-crack-10.toml), as
+    // a pair and as the one-mesh train: the same DTE to the solver's tolerance, so the same
+    // order tracking, TSA and indicators to about that.
+    let fault = "fault=[{kind=\"stiffness_reduction\", wheel=\"p\", tooth=0, fraction=0.1}]";
+    let train_case = train(PAIR_AS_TRAIN, &[fault, "simulation.revolutions=8"]).unwrap();
+    let (summary, _) = simulate_train_recorded(&train_case).unwrap();
+    let sets = ["simulation.revolutions=8".to_string()];
+    let pair = LoadedCase::from_file(root().join("examples/paper-crack-10.toml"), &sets).unwrap();
+    let run = geardyn_case::simulate(&geardyn_case::prepare(&pair).unwrap()).unwrap();
+    let (a, b) = (&summary.analysis, run.summary.analysis.as_ref().unwrap());
+    assert_eq!(a.signal.0, "dte_m_m");
+    assert_eq!(a.wheel.as_deref(), Some("p"));
+    assert_eq!(
+        (a.teeth, a.samples_per_revolution, a.revolutions),
+        (b.teeth, b.samples_per_revolution, b.revolutions)
+    );
+    assert_eq!(a.faulty_tooth, Some(0));
+    assert!((a.faulty_tooth_angle_deg.unwrap() - b.faulty_tooth_angle_deg.unwrap()).abs() < 1e-9);
+    let (t, p) = (summary.indicators.unwrap(), run.summary.indicators.unwrap());
+    let pairs = [
+        ("rms", Some(t.rms), Some(p.rms)),
+        ("kurtosis", t.kurtosis, p.kurtosis),
+        ("fm0", t.fm0, p.fm0),
+        ("fm4", t.fm4, p.fm4),
+        ("na4", t.na4, p.na4),
+        ("energy_ratio", t.energy_ratio, p.energy_ratio),
+    ];
+    for (name, t, p) in pairs {
+        let (t, p) =
+            (t.unwrap_or_else(|| panic!("train {name}")), p.unwrap_or_else(|| panic!("pair {name}")));
+        assert!((t - p).abs() < 1e-3 * p.abs(), "{name}: train {t} vs pair {p}");
+    }
+}
+
+#[test]
+fn a_train_analyses_the_mesh_and_wheel_it_is_told_and_says_what_it_misses() {
+    let crack = "fault=[{kind=\"root_crack\", wheel=\"p2\", tooth=0, depth_mm=1.5, angle_deg=45.0}]";
+    let fm4 = |sets: &[&str]| {
+        let (s, _) = simulate_train_recorded(&prepare_train(&example(sets)).unwrap()).unwrap();
+        (s.indicators.and_then(|i| i.fm4).unwrap(), s.analysis)
+    };
+    let s2 = ["analysis.signal=\"dte_s2_m\"", "simulation.duration_s=1.0"];
+    let (healthy, a) = fm4(&s2);
+    assert_eq!((a.signal.0.as_str(), a.wheel.as_deref(), a.teeth), ("dte_s2_m", Some("p2"), [20, 60]));
+    // 1 s at the intermediate shaft's 12.5 Hz: 12 whole revolutions of p2.
+    assert_eq!(a.revolutions, 12);
+    assert!(a.warnings.is_empty(), "{:?}", a.warnings);
+    let (faulty, a) = fm4(&[s2[0], s2[1], crack]);
+    assert!(faulty > 1.5 * healthy, "the crack raises s2's FM4: {healthy} → {faulty}");
+    assert_eq!(a.faulty_tooth, Some(0));
+    // Analysing the first mesh (the default) while the fault is in the second: said.
+    let (_, a) = fm4(&[crack, "simulation.duration_s=1.0"]);
+    assert_eq!(a.signal.0, "dte_s1_m");
+    assert!(a.warnings.iter().any(|w| w.contains("dte_s2_m")), "{:?}", a.warnings);
+    // Following g2 on s2: the teeth are g2's first.
+    let (_, a) = fm4(&[s2[0], s2[1], "analysis.wheel=\"g2\""]);
+    assert_eq!((a.wheel.as_deref(), a.teeth), (Some("g2"), [60, 20]));
+}
+
+#[test]
+fn a_trains_analysis_keys_are_checked() {
+    let text = std::fs::read_to_string(root().join("examples/two-stage.toml")).unwrap();
+    let keyed = |sets: &[&str]| match simulate_train_recorded(&train(&text, sets).unwrap()) {
+        Err(CaseError::Invalid(k)) => (k.key, k.fix),
+        other => panic!("expected a keyed error for {sets:?}, got {:?}", other.map(|_| ())),
+    };
+    let (key, fix) = keyed(&["analysis.wheel=\"x\""]);
+    assert_eq!(key, "analysis.wheel");
+    assert!(fix.contains("p1, g1, p2, g2"), "{fix}");
+    let (key, fix) = keyed(&["analysis.signal=\"dte_m\""]);
+    assert_eq!(key, "analysis.signal");
+    assert!(fix.contains("dte_s2_m"), "{fix}");
+    assert_eq!(keyed(&["analysis.signal=\"sensor\""]).0, "analysis.signal");
+    // A pair follows its pinion: the key is refused there.
+    let pair = LoadedCase::from_file(root().join("examples/paper.toml"), &["analysis.wheel=\"gear\"".into()]);
+    match geardyn_case::simulate(&geardyn_case::prepare(&pair.unwrap()).unwrap()) {
+        Err(CaseError::Invalid(k)) => assert_eq!(k.key, "analysis.wheel"),
+        other => panic!("expected a keyed error, got {:?}", other.map(|_| ())),
+    }
+}

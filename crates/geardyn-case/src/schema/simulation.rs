@@ -73,6 +73,11 @@ pub struct AnalysisSection {
     /// false skips it (no `indicators` in summary.json; a data set that only needs the
     /// signals runs faster).
     pub enabled: bool,
+    /// In a gear train: the wheel whose revolutions the order tracking and the TSA follow
+    /// (default: the driving wheel of the analysed mesh, or the wheel of a wheel column). A
+    /// pair's analysis follows the pinion.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wheel: Option<String>,
 }
 
 impl Default for AnalysisSection {
@@ -83,6 +88,7 @@ impl Default for AnalysisSection {
             noise_seed: 1,
             max_revolutions: crate::analysis::default_max_revolutions(),
             enabled: true,
+            wheel: None,
         }
     }
 }

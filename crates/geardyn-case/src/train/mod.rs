@@ -3,6 +3,7 @@
 //! two wheels (so every pair key, fault, error and modification is checked and built exactly as
 //! for a pair, its messages re-addressed to the train's keys), then assembled.
 
+mod analysis;
 mod check;
 mod run;
 
@@ -16,6 +17,7 @@ use crate::load::LoadedCase;
 use crate::schema::{invalid, Case, DriveName, OperatingSection, WheelSection};
 use crate::simulation::{run_options, RunContext};
 
+pub use analysis::{train_analysis_settings, TrainAnalyzer, TrainTrack};
 pub use run::{
     simulate_train_observed, simulate_train_recorded, train_channels, train_row, train_summary_row,
     train_sweep_columns, MeshSummary, TrainSummary,

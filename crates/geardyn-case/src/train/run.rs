@@ -5,7 +5,9 @@ use geardyn::dynamics::{simulate_train, TrainSample};
 use geardyn::solver::SolverStats;
 use serde::Serialize;
 
+use super::analysis::{skipped_train_analysis, TrainAnalyzer};
 use super::PreparedTrain;
+use crate::analysis::AnalysisSummary;
 use crate::channels::Channel;
 use crate::error::{CaseError, CaseResult};
 use crate::summary::{DteStats, ForceStats, Running};
@@ -91,6 +93,12 @@ pub struct TrainSummary {
     pub solver: SolverStats,
     /// Duration, sampling and the columns written.
     pub run: TrainRunReport,
+    /// Signal indicators of the analysed signal (`[analysis]`; absent when they could not be
+    /// computed or the analysis is off).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub indicators: Option<geardyn::signal::Indicators>,
+    /// How the indicators were computed (signal, wheel followed), and why any is missing.
+    pub analysis: AnalysisSummary,
 }
 
 /// `run` of a train's summary.
@@ -141,10 +149,17 @@ pub fn simulate_train_observed<E>(
     let mut force = vec![Running::default(); count];
     let mut samples = 0u64;
     let mut failure = None;
+    let expected = p.run.grid().map(|g| g.count as usize).unwrap_or(0);
+    let mut analyzer = TrainAnalyzer::new(p, expected).map_err(Err)?;
+    let mut row = Vec::new();
     let stats = simulate_train(model, &p.run, |s: &TrainSample| {
         for (m, mesh) in s.meshes.iter().enumerate() {
             dte[m].push(mesh.dte);
             force[m].push(mesh.mesh_force);
+        }
+        if let Some(a) = &mut analyzer {
+            train_row(p, s, &mut row);
+            a.push(&row);
         }
         samples += 1;
         match observe(s) {
@@ -159,6 +174,13 @@ pub fn simulate_train_observed<E>(
     if let Some(e) = failure {
         return Err(Ok(e));
     }
+    let (indicators, analysis) = match analyzer {
+        Some(a) => {
+            let done = a.finish();
+            (done.indicators, done.summary)
+        }
+        None => (None, skipped_train_analysis(p).map_err(Err)?),
+    };
     let meshes = model
         .meshes
         .iter()
@@ -195,6 +217,8 @@ pub fn simulate_train_observed<E>(
             samples,
             columns: train_channels(p).into_iter().map(|c| c.name).collect(),
         },
+        indicators,
+        analysis,
     })
 }
 
@@ -235,7 +259,17 @@ pub fn train_sweep_columns(case: &crate::schema::Case) -> Vec<String> {
         let name = m.name.clone().unwrap_or_default();
         out.extend(MESH_STATS.iter().map(|s| format!("meshes.{name}.{s}")));
     }
+    out.extend(run_columns().map(str::to_string));
     out
+}
+
+/// The columns after the meshes': the analysed signal's indicators and the solver's counts,
+/// named as the pair's ([`crate::SUMMARY_COLUMNS`]).
+fn run_columns() -> impl Iterator<Item = &'static str> {
+    crate::SUMMARY_COLUMNS
+        .iter()
+        .copied()
+        .filter(|c| c.starts_with("indicators.") || c.starts_with("solver."))
 }
 
 impl TrainSummary {
@@ -256,6 +290,12 @@ impl TrainSummary {
             ];
             out.extend(MESH_STATS.iter().zip(values).map(|(s, v)| (format!("meshes.{name}.{s}"), v)));
         }
+        let solver =
+            [self.solver.steps, self.solver.rejected_steps, self.solver.rhs_calls, self.solver.events];
+        let values = crate::summary::indicator_values(self.indicators.as_ref())
+            .into_iter()
+            .chain(solver.map(|v| Some(v as f64)));
+        out.extend(run_columns().zip(values).map(|(c, v)| (c.to_string(), v)));
         out
     }
 }
