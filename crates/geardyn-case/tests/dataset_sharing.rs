@@ -30,7 +30,7 @@ fn assert_key_error<T: std::fmt::Debug>(result: Result<T, CaseError>, key: &str,
 }
 
 fn indicator(r: &Record, name: &str) -> Option<f64> {
-    r.scalars.iter().find(|(n, _)| *n == name).unwrap_or_else(|| panic!("no scalar {name}")).1
+    r.scalars.iter().find(|(n, _)| n.as_str() == name).unwrap_or_else(|| panic!("no scalar {name}")).1
 }
 
 const SHARED: &str = r#"
@@ -78,8 +78,9 @@ fn records_that_share_an_integration_equal_records_run_alone() {
             assert_eq!(record.planned, alone.planned);
             assert_eq!(record.signal, alone.signal, "record {}: the signal", planned.index);
             assert_eq!(record.noise_rms.to_bits(), alone.noise_rms.to_bits());
-            let bits =
-                |r: &Record| r.scalars.iter().map(|(n, v)| (*n, v.map(f64::to_bits))).collect::<Vec<_>>();
+            let bits = |r: &Record| {
+                r.scalars.iter().map(|(n, v)| (n.clone(), v.map(f64::to_bits))).collect::<Vec<_>>()
+            };
             assert_eq!(bits(record), bits(&alone), "record {}: the indicator columns", planned.index);
         }
         // The realisations of one case differ (their noise), the cases' integrations do not.

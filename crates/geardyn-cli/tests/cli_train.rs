@@ -84,3 +84,39 @@ fn pair_only_commands_and_broken_trains_are_refused_with_the_key() {
     let e = fails(&["simulate", CASE, "--out", "/tmp/never", "--set", "operating.drive_wheel=\"g9\""]);
     assert!(e.contains("operating.drive_wheel"), "{e}");
 }
+
+#[test]
+fn a_data_set_of_a_train_has_every_mesh_and_its_labels() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = dir.path().join("spec.toml");
+    let base = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/two-stage.toml");
+    std::fs::write(
+        &spec,
+        format!(
+            "base = {:?}\nseed = 3\nrealisations = 1\nset = [\"simulation.duration_s=0.05\", \"simulation.settle_revolutions=1.0\"]\n\
+             [signal]\nchannel = \"dte_s2_m\"\nsample_rate_hz = 20000.0\n\
+             [[label]]\nkind = \"healthy\"\n[[label]]\nkind = \"root_crack\"\nwheel = \"p2\"\nseverity = [1.5]\n",
+            base.to_str().unwrap()
+        ),
+    )
+    .unwrap();
+    let out = dir.path().join("ds");
+    ok(&["dataset", spec.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("dataset.json")).unwrap()).unwrap();
+    assert_eq!(manifest["records"], 2);
+    assert_eq!(manifest["signal"]["unit"], "m");
+    let names: Vec<&str> =
+        manifest["columns"].as_array().unwrap().iter().map(|c| c["name"].as_str().unwrap()).collect();
+    for name in [
+        "fault_wheel",
+        "ratio",
+        "meshes.s1.dte_m.rms",
+        "meshes.s2.dynamic_factor",
+        "indicators.fm4",
+        "signal",
+    ] {
+        assert!(names.contains(&name), "{name} missing from {names:?}");
+    }
+    assert!(std::fs::metadata(out.join("data/part-000000.parquet")).unwrap().len() > 1000);
+}

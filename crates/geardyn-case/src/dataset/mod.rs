@@ -72,6 +72,12 @@ impl Dataset {
         for r in self.preflight_records() {
             let label = &self.labels[r.label as usize];
             let case = record::record_case(&self.base, &self.spec, label, r)?;
+            if case.case.is_train() {
+                let count = record::preflight_train(&case, &self.spec.signal.channel)
+                    .map_err(|e| record::in_spec_terms(&self.spec, label, r, e))?;
+                samples = samples.max(count);
+                continue;
+            }
             let p = prepare(&case).map_err(|e| record::in_spec_terms(&self.spec, label, r, e))?;
             let channels = p.channels();
             if self.spec.signal.channel == record::SENSOR_SIGNAL {
@@ -169,6 +175,11 @@ impl Dataset {
 
     /// The unit of the recorded channel.
     pub fn signal_unit(&self) -> String {
+        if self.base.case.is_train() {
+            let channels = crate::train::prepare_train(&self.base).map(|p| crate::train::train_channels(&p));
+            let unit = channels.ok().and_then(|c| c.into_iter().find(|c| c.name == self.spec.signal.channel));
+            return unit.map_or(String::new(), |c| c.unit.to_string());
+        }
         if self.spec.signal.channel == record::SENSOR_SIGNAL {
             let sensor = prepare(&self.base).ok().and_then(|p| p.sensor);
             return sensor.map_or(String::new(), |s| s.unit);
@@ -182,12 +193,21 @@ impl Dataset {
 
     /// The Parquet bytes of some finished records (in record order).
     pub fn encode(&self, records: &[Record]) -> Vec<u8> {
-        table::encode(&self.spec, &self.labels, records)
+        table::encode(&self.spec, &self.labels, records, &self.scalar_columns())
     }
 
     /// The table's columns with units and meanings.
     pub fn columns(&self) -> Vec<table::Column> {
-        table::columns(&self.spec, &self.signal_unit())
+        table::columns(&self.spec, &self.signal_unit(), &self.scalar_columns())
+    }
+
+    /// The summary columns of a record: a pair's [`crate::SUMMARY_COLUMNS`], a train's sweep
+    /// columns ([`crate::train::train_sweep_columns`]: per mesh, then the indicators).
+    pub fn scalar_columns(&self) -> Vec<String> {
+        if self.base.case.is_train() {
+            return crate::train::train_sweep_columns(&self.base.case);
+        }
+        crate::SUMMARY_COLUMNS.iter().map(|c| c.to_string()).collect()
     }
 
     /// The manifest `dataset.json`: what the data set is (a resumed run must match it), the

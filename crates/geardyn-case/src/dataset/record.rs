@@ -31,6 +31,10 @@ use crate::load::LoadedCase;
 use crate::pipeline::{prepare_cached, Prepared, StiffnessCache};
 use crate::run::{simulate, simulate_recorded, Recording, Run};
 use crate::sensor::SensorRun;
+use crate::train::{
+    prepare_train, simulate_train_recorded, train_analysis_settings, train_channels, PreparedTrain,
+    TrainAnalyzer, TrainSummary,
+};
 
 /// A finished record.
 #[derive(Debug, Clone)]
@@ -48,8 +52,9 @@ pub struct Record {
     /// The signal-to-noise ratio of the record, dB (None: noise-free): the record's
     /// `noise_snr_db`, or for a `[sensor]` record without one the SNR of the sensor's own noise.
     pub noise_snr_db: Option<f64>,
-    /// The summary scalars ([`crate::SUMMARY_COLUMNS`]) with the indicators of the signal.
-    pub scalars: Vec<(&'static str, Option<f64>)>,
+    /// The summary scalars with the indicators of the signal: a pair's
+    /// [`crate::SUMMARY_COLUMNS`], a train's sweep columns ([`crate::train::train_sweep_columns`]).
+    pub scalars: Vec<(String, Option<f64>)>,
     /// The signal.
     pub signal: Vec<f32>,
     /// Time spent per stage (not written: it differs between runs).
@@ -164,6 +169,15 @@ pub fn record_case(
     label: &Label,
     r: &PlannedRecord,
 ) -> CaseResult<LoadedCase> {
+    if spec.signal.channel == SENSOR_SIGNAL && base.case.is_train() {
+        return Err(crate::schema::invalid(
+            "signal.channel",
+            format!("\"{SENSOR_SIGNAL}\""),
+            "a gear train has no [sensor] yet",
+            "name a column of the train, e.g. \"dte_<mesh>_m\"",
+        )
+        .into());
+    }
     if spec.signal.channel == SENSOR_SIGNAL && base.case.sensor.is_none() {
         return Err(needs_sensor().into());
     }
@@ -180,6 +194,23 @@ struct Integrated {
     prepared: Prepared,
     run: Run,
     source: Source,
+}
+
+/// What one integration of a train's physical case gives its records.
+struct TrainIntegrated {
+    analyse: bool,
+    prepared: PreparedTrain,
+    summary: TrainSummary,
+    /// Every column of the run ([`train_channels`]).
+    columns: Vec<Vec<f64>>,
+    /// Which column is the signal.
+    signal: usize,
+}
+
+/// An integration of a pair's or a train's case.
+enum Integration {
+    Pair(Box<Integrated>),
+    Train(Box<TrainIntegrated>),
 }
 
 /// The noise-free signal of an integration.
@@ -208,8 +239,11 @@ pub fn run_records(
     let mut check = None;
     rs.iter()
         .map(|r| {
-            let mut record =
-                measure(&integrated, spec, r, &mut check).map_err(|e| in_spec_terms(spec, label, r, e))?;
+            let measured = match &integrated {
+                Integration::Pair(i) => measure(i, spec, r, &mut check),
+                Integration::Train(i) => measure_train(i, r, &mut check),
+            };
+            let mut record = measured.map_err(|e| in_spec_terms(spec, label, r, e))?;
             record.times.integration = share;
             Ok(record)
         })
@@ -223,22 +257,101 @@ fn integrate(
     label: &Label,
     r: &PlannedRecord,
     stiffness: &StiffnessCache,
-) -> CaseResult<Integrated> {
+) -> CaseResult<Integration> {
     let fail = |e| in_spec_terms(spec, label, r, e);
     let analyse = base.case.analysis.enabled;
     let case = record_case(base, spec, label, r)?;
+    if case.case.is_train() {
+        return integrate_train(&case, spec, analyse).map(|i| Integration::Train(Box::new(i))).map_err(fail);
+    }
     let prepared = prepare_cached(&case, stiffness).map_err(fail)?;
     let channel = &spec.signal.channel;
     if channel == SENSOR_SIGNAL {
         let mut run = simulate(&prepared).map_err(fail)?;
         let sensor = run.sensor.take().ok_or_else(|| CaseError::from(needs_sensor()))?;
-        return Ok(Integrated { analyse, prepared, run, source: Source::Sensor(sensor) });
+        return Ok(Integration::Pair(Box::new(Integrated {
+            analyse,
+            prepared,
+            run,
+            source: Source::Sensor(sensor),
+        })));
     }
     let (run, recording) = simulate_recorded(&prepared).map_err(fail)?;
     if recording.get(channel).is_none() {
         return Err(unknown_channel(channel, &recording.channels).into());
     }
-    Ok(Integrated { analyse, prepared, run, source: Source::Channel(recording) })
+    Ok(Integration::Pair(Box::new(Integrated { analyse, prepared, run, source: Source::Channel(recording) })))
+}
+
+/// Builds a train's record case without running it and checks its signal; returns the samples
+/// a record has.
+pub fn preflight_train(case: &LoadedCase, channel: &str) -> CaseResult<u64> {
+    let prepared = prepare_train(case)?;
+    train_analysis_settings(&prepared, &prepared.case.analysis)?;
+    let channels = train_channels(&prepared);
+    if !channels.iter().skip(1).any(|c| c.name == channel) {
+        return Err(unknown_channel(channel, &channels).into());
+    }
+    Ok(prepared.run.grid().map_or(0, |g| g.count))
+}
+
+/// Prepares and runs a train's record case (SPEC §5.5) and keeps every column.
+fn integrate_train(case: &LoadedCase, spec: &DatasetSpec, analyse: bool) -> CaseResult<TrainIntegrated> {
+    let channel = &spec.signal.channel;
+    let prepared = prepare_train(case)?;
+    let channels = train_channels(&prepared);
+    let Some(signal) = channels.iter().position(|c| c.name == *channel).filter(|&i| i > 0) else {
+        return Err(unknown_channel(channel, &channels).into());
+    };
+    let (summary, columns) = simulate_train_recorded(&prepared)?;
+    Ok(TrainIntegrated { analyse, prepared, summary, columns, signal })
+}
+
+/// One record of a train's integration: its noise and the indicators of the noisy signal, as
+/// [`measure`] does for a pair.
+fn measure_train(
+    integrated: &TrainIntegrated,
+    r: &PlannedRecord,
+    check: &mut Option<f64>,
+) -> CaseResult<Record> {
+    let TrainIntegrated { analyse, prepared, summary, columns, signal } = integrated;
+    let started = Instant::now();
+    let clean = &columns[*signal];
+    let noise_rms = r.noise_snr_db.map_or(0.0, |snr| noise_rms_at_snr(clean, snr));
+    let values = with_noise(clean, noise_rms, r.noise_seed);
+    let sensed = Instant::now();
+    let mut summary = summary.clone();
+    if *analyse {
+        let mut section = prepared.case.analysis.clone();
+        section.sensor_noise_rms_m = noise_rms;
+        section.noise_seed = r.noise_seed;
+        let (mut settings, track) = train_analysis_settings(prepared, &section)?;
+        settings.first_sample = Some(0); // the whole record, so the analysed noise is the stored noise
+        let mut analyzer = TrainAnalyzer::with_settings(settings, track, clean.len())?;
+        if let Some(e) = *check {
+            analyzer.with_known_resampling_error(e);
+        }
+        analyzer.push_columns(columns);
+        let analysis = analyzer.finish();
+        *check = check.or(analysis.summary.resampling_error);
+        summary.indicators = analysis.indicators;
+        summary.analysis = analysis.summary;
+    }
+    Ok(Record {
+        planned: r.clone(),
+        speed_rpm: prepared.case.operating.speed_rpm,
+        torque_nm: prepared.case.operating.torque_nm,
+        sample_rate_hz: prepared.run.sample_rate,
+        noise_rms,
+        noise_snr_db: r.noise_snr_db,
+        scalars: summary.scalars(),
+        signal: values,
+        times: StageTimes {
+            integration: Duration::ZERO,
+            sensor: sensed - started,
+            analysis: sensed.elapsed(),
+        },
+    })
 }
 
 /// The error of a `signal.channel` that is neither one of the model's `channels` nor `"sensor"`.
@@ -338,7 +451,7 @@ fn measure(
         sample_rate_hz,
         noise_rms,
         noise_snr_db,
-        scalars: summary.scalars(),
+        scalars: summary.scalars().into_iter().map(|(c, v)| (c.to_string(), v)).collect(),
         signal,
         times: StageTimes {
             integration: Duration::ZERO,

@@ -17,7 +17,6 @@ use serde::Serialize;
 use super::plan::Label;
 use super::record::Record;
 use super::spec::DatasetSpec;
-use crate::summary::SUMMARY_COLUMNS;
 
 /// A column of the table: name, Arrow type (as text), unit and meaning.
 #[derive(Debug, Clone, Serialize)]
@@ -37,8 +36,9 @@ fn col(name: &str, kind: &'static str, unit: &str, meaning: &str) -> Column {
     Column { name: name.into(), kind, unit: unit.into(), meaning: meaning.into() }
 }
 
-/// The columns of a spec's table, in order.
-pub fn columns(spec: &DatasetSpec, signal_unit: &str) -> Vec<Column> {
+/// The columns of a spec's table, in order; `scalars` are the summary's columns (a pair's
+/// [`crate::SUMMARY_COLUMNS`], a train's sweep columns).
+pub fn columns(spec: &DatasetSpec, signal_unit: &str, scalars: &[String]) -> Vec<Column> {
     let mut c = vec![
         col("record_id", "int64", "1", "record index in the data set, 0-based (plan order)"),
         col(
@@ -52,7 +52,7 @@ pub fn columns(spec: &DatasetSpec, signal_unit: &str) -> Vec<Column> {
         col("fault_kind", "string", "", "healthy or the [[fault]] kind"),
         col("severity", "float64", "unit of severity_key", "the fault's severity level (0 for healthy)"),
         col("severity_key", "string", "", "the [[fault]] key the severity sets, e.g. depth_mm (null: none)"),
-        col("fault_wheel", "string", "", "pinion or gear (null: healthy)"),
+        col("fault_wheel", "string", "", "the faulty wheel: pinion or gear, or a train's wheel name (null: healthy)"),
         col("fault_tooth", "int32", "1", "the faulty tooth, 0-based (null: healthy)"),
         col("group_id", "int64", "1", "the physical case: one label at one speed and one load"),
         col("speed_rpm", "float64", "rpm", "pinion speed (operating.speed_rpm)"),
@@ -79,7 +79,7 @@ pub fn columns(spec: &DatasetSpec, signal_unit: &str) -> Vec<Column> {
         c.push(col(key, "int64", "1", &format!("the seed set as the case key {key}")));
     }
     c.push(col("sample_rate_hz", "float64", "Hz", "sample rate of the signal"));
-    for name in SUMMARY_COLUMNS {
+    for name in scalars {
         let meaning = format!("summary.json → {name} (indicators.*: of the noisy signal)");
         c.push(col(name, "float64", "as in summary.json", &meaning));
     }
@@ -89,8 +89,8 @@ pub fn columns(spec: &DatasetSpec, signal_unit: &str) -> Vec<Column> {
 }
 
 /// The Arrow schema of the table.
-pub fn schema(spec: &DatasetSpec) -> Schema {
-    let fields: Vec<Field> = columns(spec, "")
+pub fn schema(spec: &DatasetSpec, scalars: &[String]) -> Schema {
+    let fields: Vec<Field> = columns(spec, "", scalars)
         .into_iter()
         .map(|c| {
             let t = match c.kind {
@@ -108,8 +108,8 @@ pub fn schema(spec: &DatasetSpec) -> Schema {
     Schema::new(fields)
 }
 
-/// The Arrow batch of some records (in the order given).
-pub fn batch(spec: &DatasetSpec, labels: &[Label], records: &[Record]) -> RecordBatch {
+/// The Arrow batch of some records (in the order given), with the summary columns `scalars`.
+pub fn batch(spec: &DatasetSpec, labels: &[Label], records: &[Record], scalars: &[String]) -> RecordBatch {
     let n = records.len();
     let label = |r: &Record| &labels[r.planned.label as usize];
     let mut by_name: Vec<(String, ArrayRef)> = Vec::new();
@@ -156,8 +156,8 @@ pub fn batch(spec: &DatasetSpec, labels: &[Label], records: &[Record]) -> Record
         put(key, i64s(&|r| r.planned.key_seeds.get(k).map(|&s| s as i64)));
     }
     put("sample_rate_hz", f64s(&|r| Some(r.sample_rate_hz)));
-    for (j, name) in SUMMARY_COLUMNS.iter().enumerate() {
-        put(name, f64s(&|r| r.scalars.get(j).and_then(|s| s.1)));
+    for (j, name) in scalars.iter().enumerate() {
+        put(name, f64s(&|r| r.scalars.get(j).filter(|s| s.0 == *name).and_then(|s| s.1)));
     }
     let lengths = records.iter().map(|r| r.signal.len());
     let values: Float32Array = records.iter().flat_map(|r| r.signal.iter().copied()).collect();
@@ -165,16 +165,17 @@ pub fn batch(spec: &DatasetSpec, labels: &[Label], records: &[Record]) -> Record
     let signal = ListArray::new(item, OffsetBuffer::from_lengths(lengths), Arc::new(values), None);
     put("signal", Arc::new(signal));
     let arrays: Vec<ArrayRef> = by_name.into_iter().map(|(_, a)| a).collect();
-    RecordBatch::try_new(Arc::new(schema(spec)), arrays).expect("the columns match the schema, in order")
+    RecordBatch::try_new(Arc::new(schema(spec, scalars)), arrays)
+        .expect("the columns match the schema, in order")
 }
 
 /// The records as the bytes of one Parquet file (one row group, zstd level 3).
-pub fn encode(spec: &DatasetSpec, labels: &[Label], records: &[Record]) -> Vec<u8> {
+pub fn encode(spec: &DatasetSpec, labels: &[Label], records: &[Record], scalars: &[String]) -> Vec<u8> {
     let props = WriterProperties::builder()
         .set_compression(Compression::ZSTD(ZstdLevel::try_new(3).expect("level 3 is valid")))
         .set_max_row_group_row_count(Some(records.len().max(1)))
         .build();
-    let batch = batch(spec, labels, records);
+    let batch = batch(spec, labels, records, scalars);
     let mut bytes = Vec::new();
     let mut writer = ArrowWriter::try_new(&mut bytes, batch.schema(), Some(props)).expect("in-memory writer");
     writer.write(&batch).expect("in-memory Parquet");

@@ -23,7 +23,7 @@ use super::PreparedTrain;
 use crate::analysis::RunAnalyzer;
 use crate::analysis::{check_section, pitch_point_angle, AnalysisSummary, DifferencedSignal, RunAnalysis};
 use crate::error::CaseResult;
-use crate::schema::{invalid, AnalysisSignalName, ToothSelector};
+use crate::schema::{invalid, AnalysisSection, AnalysisSignalName, ToothSelector};
 
 /// Where the analysed signal and the followed wheel's rotation are in a train's row
 /// ([`super::train_row`]).
@@ -39,9 +39,12 @@ pub struct TrainTrack {
     pub rate: Option<usize>,
 }
 
-/// The analysis settings of a prepared train and where its inputs are in the row.
-pub fn train_analysis_settings(p: &PreparedTrain) -> CaseResult<(AnalysisSummary, TrainTrack)> {
-    let section = &p.case.analysis;
+/// The analysis settings of a prepared train (its `[analysis]` as `section` says) and where
+/// its inputs are in the row.
+pub fn train_analysis_settings(
+    p: &PreparedTrain,
+    section: &AnalysisSection,
+) -> CaseResult<(AnalysisSummary, TrainTrack)> {
     check_section(section)?;
     let model = &p.model;
     let names: Vec<String> = train_channels(p).into_iter().map(|c| c.name).collect();
@@ -197,7 +200,7 @@ pub struct TrainAnalyzer {
 impl TrainAnalyzer {
     /// The analyzer of a record of `samples` rows (None when `[analysis] enabled = false`).
     pub fn new(p: &PreparedTrain, samples: usize) -> CaseResult<Option<TrainAnalyzer>> {
-        let (summary, track) = train_analysis_settings(p)?;
+        let (summary, track) = train_analysis_settings(p, &p.case.analysis)?;
         if !p.case.analysis.enabled {
             return Ok(None);
         }
@@ -232,6 +235,18 @@ impl TrainAnalyzer {
         }
     }
 
+    /// Adds every sample of a recorded run (one vector per column, [`super::train_channels`]).
+    pub fn push_columns(&mut self, columns: &[Vec<f64>]) {
+        let t = self.track;
+        let (theta, omega, value) = (&columns[t.theta], &columns[t.omega], &columns[t.value]);
+        for i in 0..value.len() {
+            match t.rate {
+                Some(r) => self.analyzer.push(theta[i], omega[i], value[i], columns[r][i]),
+                None => self.differenced.push(&mut self.analyzer, theta[i], omega[i], value[i]),
+            }
+        }
+    }
+
     /// The analysis.
     pub fn finish(mut self) -> RunAnalysis {
         self.differenced.finish(&mut self.analyzer);
@@ -241,7 +256,7 @@ impl TrainAnalyzer {
 
 /// The analysis summary of a train run that was not analysed (`[analysis] enabled = false`).
 pub fn skipped_train_analysis(p: &PreparedTrain) -> CaseResult<AnalysisSummary> {
-    let (mut summary, _) = train_analysis_settings(p)?;
+    let (mut summary, _) = train_analysis_settings(p, &p.case.analysis)?;
     summary.warnings.push("indicators omitted: [analysis] enabled = false".into());
     Ok(summary)
 }
