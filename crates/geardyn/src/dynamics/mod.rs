@@ -10,6 +10,7 @@ pub mod drive;
 pub mod energy;
 pub mod lateral;
 pub mod mesh_element;
+mod mesh_states;
 pub mod mode;
 pub mod model;
 mod pair_contact;

@@ -29,8 +29,9 @@ use super::contact::ContactMode;
 use super::damping::Damping;
 use super::drive::{rigid_body_speed_weights, Drive, Load};
 use super::mesh_element::{MeshElement, MeshMotion, PairForces};
+use super::mesh_states::{self, MeshHost};
 use super::mode::{MeshMode, ModePair, Sliding};
-use super::sliding::{sliding_margin, SlidingRate};
+use super::sliding::SlidingRate;
 use super::transmission_error::TransmissionError;
 
 /// Everything the mesh carries at one instant (the algebraic outputs of the model).
@@ -72,7 +73,7 @@ pub struct MeshState {
 /// forces and what the model adds. The right-hand side keeps only the accelerations (the rest is
 /// optimised away); [`TorsionalModel::mesh_state`] keeps everything.
 #[derive(Debug, Clone, Copy, Default)]
-struct Forces {
+pub(crate) struct Forces {
     pairs: PairForces,
     dte: f64,
     dte_rate: f64,
@@ -263,7 +264,7 @@ impl TorsionalModel {
             if p.sliding != Sliding::Stick {
                 continue;
             }
-            let lambda = self.sliding_rate(out, y, j).stick_direction();
+            let lambda = self.pair_sliding_rate(out, y, j).stick_direction();
             self.element.hold(&mut out.pairs, j, lambda);
             self.accelerations(t, out, y, theta);
         }
@@ -272,7 +273,7 @@ impl TorsionalModel {
     /// dv_s/dt = A − λ B of pair j ([`MeshElement::sliding_rate`]) with this model's
     /// accelerations (no s²/J1 with a prescribed pinion speed, whose drive absorbs the
     /// pinion's torque).
-    fn sliding_rate(&self, out: &Forces, y: &[f64; 4], j: usize) -> SlidingRate {
+    fn pair_sliding_rate(&self, out: &Forces, y: &[f64; 4], j: usize) -> SlidingRate {
         let [inv_j1, inv_j2] = self.coefficients.inverse_inertia;
         let pinion = if self.drive.prescribed_speed().is_some() { 0.0 } else { inv_j1 };
         let rb1 = self.mesh.kinematics.rb1;
@@ -332,42 +333,6 @@ impl TorsionalModel {
         let kin = &self.mesh.kinematics;
         let s = kin.s_a + kin.rb1 * (theta - pair.offset);
         y[2] * s - y[3] * (self.line_of_action - s)
-    }
-
-    /// The sliding margins of the mode's pairs at state y, m (entries beyond `mode.len` unused).
-    fn sliding_margins(&self, t: f64, y: &[f64; 4], mode: &MeshMode) -> [f64; MAX_PAIRS] {
-        let theta = mode.segment.mesh_angle(y[0]);
-        let any_stick = mode.pairs().iter().any(|p| p.sliding == Sliding::Stick);
-        let free = if any_stick { Some(self.forces(t, y, theta, mode, false)) } else { None };
-        let v_ref = self.mesh.kinematics.rb1 * self.nominal_speed;
-        let wn = self.coefficients.natural_frequency;
-        let mut out = [f64::INFINITY; MAX_PAIRS];
-        let separated = self.element.has_separation();
-        for (j, p) in mode.pairs().iter().enumerate() {
-            if separated && !p.touching {
-                continue; // carries nothing: its direction does not matter
-            }
-            let stick = match (&free, p.sliding) {
-                (Some(f), Sliding::Stick) => self.sliding_rate(f, y, j).stick_direction(),
-                _ => 0.0,
-            };
-            out[j] = sliding_margin(p.sliding, self.sliding_velocity(y, theta, p), stick, v_ref, wn);
-        }
-        out
-    }
-
-    /// The mode after pair j's sliding state ended at state y: from slipping, the state
-    /// [`SlidingRate::after_zero`] gives (the other slip direction if rounding returns the same);
-    /// from sticking, slip with λ = sgn A.
-    fn after_sliding_event(&self, t: f64, y: &[f64; 4], mode: MeshMode, j: usize) -> MeshMode {
-        let mut free = mode;
-        free.pairs[j].sliding = Sliding::Stick;
-        let forces = self.forces(t, y, mode.segment.mesh_angle(y[0]), &free, false);
-        let rate = self.sliding_rate(&forces, y, j);
-        let next = rate.after_event(mode.pairs[j].sliding);
-        let mut out = mode;
-        out.pairs[j].sliding = next;
-        out
     }
 
     /// The mode of state y (rotations θ1, θ2, ω1, ω2; mesh deflection δ) in `segment` with
@@ -485,32 +450,14 @@ impl EventSystem<4> for TorsionalModel {
         self.mode_in(y, self.dte(y).0, *segment, mode.contact, Some(&mode))
     }
 
-    /// The smallest of the contact margin (δ, see [`ContactMode::margin`]) and, with the exact
-    /// friction direction, the pairs' sliding margins ([`super::sliding`]), m.
+    /// The smallest of the contact and the sliding margins ([`super::mesh_states`]), m.
     fn mode_margin(&self, t: f64, y: &[f64; 4], mode: MeshMode) -> f64 {
-        let contact = self.contact_margin(y, self.dte(y).0, &mode);
-        if !self.tracks_sliding(&mode) {
-            return contact;
-        }
-        self.sliding_margins(t, y, &mode)[..mode.len].iter().fold(contact, |a, b| a.min(*b))
+        mesh_states::mode_margin(self, t, y, &mode)
     }
 
-    /// The state event that ended `mode` is the margin nearest zero: a pair's sliding (it slips
-    /// the other way or sticks, [`SlidingRate::after_zero`]) or the contact (flanks part or meet;
-    /// on meeting again every pair slides as its v_s says).
+    /// The mode after the state event that ended `mode` ([`super::mesh_states`]).
     fn next_mode(&self, t: f64, y: &[f64; 4], mode: MeshMode) -> MeshMode {
-        let delta = self.dte(y).0;
-        if self.tracks_sliding(&mode) {
-            let contact_margin = self.contact_margin(y, delta, &mode);
-            let margins = self.sliding_margins(t, y, &mode);
-            let ended = (0..mode.len)
-                .filter(|j| margins[*j] < contact_margin)
-                .min_by(|a, b| margins[*a].total_cmp(&margins[*b]));
-            if let Some(j) = ended {
-                return self.after_sliding_event(t, y, mode, j);
-            }
-        }
-        self.after_contact_event(y, delta, mode)
+        mesh_states::next_mode(self, t, y, mode)
     }
 
     fn time_scale(&self) -> f64 {
@@ -535,5 +482,45 @@ impl EventSystem<4> for TorsionalModel {
             (r1 * err[2] - r2 * err[3]) / wn / w_vib,
         ];
         (e.iter().map(|v| v * v).sum::<f64>() / 4.0).sqrt()
+    }
+}
+
+impl MeshHost for TorsionalModel {
+    type Mode = MeshMode;
+    type Forces = Forces;
+
+    fn mesh_modes(mode: &MeshMode) -> &[MeshMode] {
+        std::slice::from_ref(mode)
+    }
+
+    fn mesh_modes_mut(mode: &mut MeshMode) -> &mut [MeshMode] {
+        std::slice::from_mut(mode)
+    }
+
+    fn mesh_pair(&self, _m: usize) -> &TorsionalModel {
+        self
+    }
+
+    #[inline]
+    fn mesh_rotations(&self, y: &[f64], _m: usize) -> [f64; 4] {
+        [y[0], y[1], y[2], y[3]]
+    }
+
+    #[inline]
+    fn mesh_deflection(&self, y: &[f64], m: usize) -> f64 {
+        self.dte(&self.mesh_rotations(y, m)).0
+    }
+
+    fn reference_speed(&self, _m: usize) -> f64 {
+        self.mesh.kinematics.rb1 * self.nominal_speed
+    }
+
+    fn free_forces(&self, t: f64, y: &[f64], mode: &MeshMode) -> Forces {
+        let y = self.mesh_rotations(y, 0);
+        self.forces(t, &y, mode.segment.mesh_angle(y[0]), mode, false)
+    }
+
+    fn sliding_rate(&self, f: &Forces, y: &[f64], _m: usize, j: usize) -> SlidingRate {
+        self.pair_sliding_rate(f, &self.mesh_rotations(y, 0), j)
     }
 }

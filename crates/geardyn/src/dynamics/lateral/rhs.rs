@@ -4,8 +4,10 @@
 
 use crate::dynamics::contact::ContactMode;
 use crate::dynamics::mesh_element::{MeshMotion, PairForces};
+use crate::dynamics::mesh_states::{self, MeshHost};
 use crate::dynamics::mode::{MeshMode, Sliding};
-use crate::dynamics::sliding::{sliding_margin, SlidingRate};
+use crate::dynamics::sliding::SlidingRate;
+use crate::dynamics::TorsionalModel;
 use crate::solver::{Context, EventSystem, Segment};
 
 use super::driveline::DriveLine;
@@ -101,7 +103,7 @@ impl CoupledModel {
     ) {
         for (j, p) in mode.pairs().iter().enumerate() {
             if p.sliding == Sliding::Stick {
-                let lambda = self.sliding_rate(out, y, j).stick_direction();
+                let lambda = self.pair_sliding_rate(out, y, j).stick_direction();
                 self.torsional.element.hold(&mut out.pairs, j, lambda);
                 self.accelerations(time, out, y, theta);
             }
@@ -110,7 +112,7 @@ impl CoupledModel {
 
     /// dv_s/dt = A − λ B of pair j (the mesh element's rule with this model's accelerations;
     /// the pinion's 1/J1 drops out only when a speed drive holds the pinion itself).
-    fn sliding_rate(&self, out: &CoupledForces, y: &[f64], j: usize) -> SlidingRate {
+    fn pair_sliding_rate(&self, out: &CoupledForces, y: &[f64], j: usize) -> SlidingRate {
         let t = &self.torsional;
         let [inv_j1, inv_j2] = t.coefficients.inverse_inertia;
         let held = self.layout.driveline.is_none() && t.drive.prescribed_speed().is_some();
@@ -228,42 +230,6 @@ impl CoupledModel {
             s.acceleration[iy] = (fb[1] + mesh[w][1]) * lat.inverse_mass[w];
         }
     }
-
-    /// The sliding margins of the mode's pairs ([`crate::dynamics::sliding`]), m.
-    fn sliding_margins(&self, time: f64, y: &[f64], mode: &MeshMode) -> [f64; crate::mesh::MAX_PAIRS] {
-        let t = &self.torsional;
-        let rot = self.rotations(y);
-        let theta = mode.segment.mesh_angle(rot[0]);
-        let any_stick = mode.pairs().iter().any(|p| p.sliding == Sliding::Stick);
-        let free = if any_stick { Some(self.forces(time, y, theta, mode, false)) } else { None };
-        let v_ref = t.mesh.kinematics.rb1 * t.nominal_speed;
-        let wn = t.coefficients.natural_frequency;
-        let mut out = [f64::INFINITY; crate::mesh::MAX_PAIRS];
-        let separated = t.element.has_separation();
-        for (j, p) in mode.pairs().iter().enumerate() {
-            if separated && !p.touching {
-                continue; // carries nothing: its direction does not matter
-            }
-            let stick = match (&free, p.sliding) {
-                (Some(f), Sliding::Stick) => self.sliding_rate(f, y, j).stick_direction(),
-                _ => 0.0,
-            };
-            out[j] = sliding_margin(p.sliding, t.sliding_velocity(&rot, theta, p), stick, v_ref, wn);
-        }
-        out
-    }
-
-    /// The mode after pair j's sliding state ended (as the torsional model's).
-    fn after_sliding_event(&self, time: f64, y: &[f64], mode: MeshMode, j: usize) -> MeshMode {
-        let mut free = mode;
-        free.pairs[j].sliding = Sliding::Stick;
-        let forces = self.forces(time, y, mode.segment.mesh_angle(self.rotations(y)[0]), &free, false);
-        let rate = self.sliding_rate(&forces, y, j);
-        let next = rate.after_event(mode.pairs[j].sliding);
-        let mut out = mode;
-        out.pairs[j].sliding = next;
-        out
-    }
 }
 
 /// The torques of mesh, flank friction and bearing friction on pinion and gear (each in its
@@ -320,27 +286,11 @@ impl<const N: usize> EventSystem<N> for CoupledModel {
     }
 
     fn mode_margin(&self, time: f64, y: &[f64; N], mode: MeshMode) -> f64 {
-        let contact = self.torsional.contact_margin(&self.rotations(y), self.deflection(y).0[0], &mode);
-        if !self.torsional.tracks_sliding(&mode) {
-            return contact;
-        }
-        self.sliding_margins(time, y, &mode)[..mode.len].iter().fold(contact, |a, b| a.min(*b))
+        mesh_states::mode_margin(self, time, y, &mode)
     }
 
     fn next_mode(&self, time: f64, y: &[f64; N], mode: MeshMode) -> MeshMode {
-        let t = &self.torsional;
-        let delta = self.deflection(y).0[0];
-        if t.tracks_sliding(&mode) {
-            let contact_margin = t.contact_margin(&self.rotations(y), delta, &mode);
-            let margins = self.sliding_margins(time, y, &mode);
-            let ended = (0..mode.len)
-                .filter(|j| margins[*j] < contact_margin)
-                .min_by(|a, b| margins[*a].total_cmp(&margins[*b]));
-            if let Some(j) = ended {
-                return self.after_sliding_event(time, y, mode, j);
-            }
-        }
-        t.after_contact_event(&self.rotations(y), delta, mode)
+        mesh_states::next_mode(self, time, y, mode)
     }
 
     fn time_scale(&self) -> f64 {
@@ -379,5 +329,44 @@ impl<const N: usize> EventSystem<N> for CoupledModel {
             }
         }
         (sum / (2 * n) as f64).sqrt()
+    }
+}
+
+impl MeshHost for CoupledModel {
+    type Mode = MeshMode;
+    type Forces = CoupledForces;
+
+    fn mesh_modes(mode: &MeshMode) -> &[MeshMode] {
+        std::slice::from_ref(mode)
+    }
+
+    fn mesh_modes_mut(mode: &mut MeshMode) -> &mut [MeshMode] {
+        std::slice::from_mut(mode)
+    }
+
+    fn mesh_pair(&self, _m: usize) -> &TorsionalModel {
+        &self.torsional
+    }
+
+    #[inline]
+    fn mesh_rotations(&self, y: &[f64], _m: usize) -> [f64; 4] {
+        self.rotations(y)
+    }
+
+    #[inline]
+    fn mesh_deflection(&self, y: &[f64], _m: usize) -> f64 {
+        self.deflection(y).0[0]
+    }
+
+    fn reference_speed(&self, _m: usize) -> f64 {
+        self.torsional.mesh.kinematics.rb1 * self.torsional.nominal_speed
+    }
+
+    fn free_forces(&self, time: f64, y: &[f64], mode: &MeshMode) -> CoupledForces {
+        self.forces(time, y, mode.segment.mesh_angle(self.rotations(y)[0]), mode, false)
+    }
+
+    fn sliding_rate(&self, f: &CoupledForces, y: &[f64], _m: usize, j: usize) -> SlidingRate {
+        self.pair_sliding_rate(f, y, j)
     }
 }

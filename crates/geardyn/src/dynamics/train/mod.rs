@@ -171,17 +171,6 @@ impl TrainModel {
         let [a, b] = self.meshes[m].coordinates;
         [y[a], y[b], y[n + a], y[n + b]]
     }
-
-    /// The contact margin and deflection of each mesh in a state, m.
-    pub(crate) fn mesh_margins(&self, y: &[f64], mode: &TrainMode) -> [f64; MAX_TRAIN_MESHES] {
-        let mut out = [f64::INFINITY; MAX_TRAIN_MESHES];
-        for (m, mesh) in self.meshes.iter().enumerate() {
-            let rot = self.rotations(y, m);
-            let delta = mesh.pair.dte(&rot).0;
-            out[m] = mesh.pair.contact_margin(&rot, delta, &mode.meshes[m]);
-        }
-        out
-    }
 }
 
 /// The state capacity (4, 8, 16 or 32) for n coordinates.

@@ -6,6 +6,7 @@ use crate::solver::{Context, EventSystem, Landing, Segment};
 
 use super::super::contact::ContactMode;
 use super::super::mesh_element::{MeshMotion, PairForces};
+use super::super::mesh_states;
 use super::super::mode::MeshMode;
 use super::{TrainMode, TrainModel, MAX_TRAIN_MESHES};
 
@@ -205,36 +206,15 @@ impl<const N: usize> EventSystem<N> for TrainModel {
     }
 
     /// The smallest of every mesh's contact margin and, with the exact friction direction, of
-    /// its pairs' sliding margins, m.
-    fn mode_margin(&self, _t: f64, y: &[f64; N], mode: TrainMode) -> f64 {
-        let contact = self.mesh_margins(y, &mode)[..mode.len].iter().fold(f64::INFINITY, |a, b| a.min(*b));
-        if !self.tracks_sliding(&mode) {
-            return contact;
-        }
-        let sliding = self.sliding_margins(y, &mode);
-        sliding[..mode.len].iter().flatten().fold(contact, |a, b| a.min(*b))
+    /// its pairs' sliding margins, m ([`crate::dynamics::mesh_states`]).
+    fn mode_margin(&self, t: f64, y: &[f64; N], mode: TrainMode) -> f64 {
+        mesh_states::mode_margin(self, t, y, &mode)
     }
 
     /// The state event that ended `mode` is the margin nearest zero: a pair's sliding (it slips
     /// the other way or sticks) or a mesh's contact (flanks part or meet).
-    fn next_mode(&self, _t: f64, y: &[f64; N], mode: TrainMode) -> TrainMode {
-        let margins = self.mesh_margins(y, &mode);
-        let m = (0..mode.len).min_by(|a, b| margins[*a].total_cmp(&margins[*b])).unwrap_or(0);
-        if self.tracks_sliding(&mode) {
-            let sliding = self.sliding_margins(y, &mode);
-            let ended = (0..mode.len)
-                .flat_map(|k| (0..mode.meshes[k].len).map(move |j| (k, j)))
-                .filter(|&(k, j)| sliding[k][j] < margins[m])
-                .min_by(|a, b| sliding[a.0][a.1].total_cmp(&sliding[b.0][b.1]));
-            if let Some((k, j)) = ended {
-                return self.after_sliding_event(y, mode, k, j);
-            }
-        }
-        let rot = self.rotations(y, m);
-        let pair = &self.meshes[m].pair;
-        let mut out = mode;
-        out.meshes[m] = pair.after_contact_event(&rot, pair.dte(&rot).0, mode.meshes[m]);
-        out
+    fn next_mode(&self, t: f64, y: &[f64; N], mode: TrainMode) -> TrainMode {
+        mesh_states::next_mode(self, t, y, mode)
     }
 
     fn time_scale(&self) -> f64 {

@@ -5,10 +5,10 @@
 //! A and B take those coordinates' accelerations and inertias (1/J; 0 for a coordinate whose
 //! speed the drive prescribes).
 
-use crate::mesh::MAX_PAIRS;
-
-use super::super::mode::Sliding;
-use super::super::sliding::{sliding_margin, SlidingRate};
+use super::super::mesh_states::MeshHost;
+use super::super::mode::{MeshMode, Sliding};
+use super::super::sliding::SlidingRate;
+use super::super::TorsionalModel;
 use super::rhs::MeshForces;
 use super::{TrainMode, TrainModel, MAX_TRAIN_MESHES};
 
@@ -23,7 +23,7 @@ impl TrainModel {
     }
 
     /// dv_s/dt = A − λ B of pair j of mesh m, from the accelerations in `dy[n..2n]`.
-    pub(crate) fn sliding_rate(
+    pub(crate) fn mesh_sliding_rate(
         &self,
         y: &[f64],
         dy: &[f64],
@@ -58,7 +58,7 @@ impl TrainModel {
                 if p.sliding != Sliding::Stick {
                     continue;
                 }
-                let lambda = self.sliding_rate(y, dy, &meshes[m], m, j).stick_direction();
+                let lambda = self.mesh_sliding_rate(y, dy, &meshes[m], m, j).stick_direction();
                 let before = meshes[m].pairs.friction_torque;
                 mesh.pair.element.hold(&mut meshes[m].pairs, j, lambda);
                 let after = meshes[m].pairs.friction_torque;
@@ -69,68 +69,54 @@ impl TrainModel {
         }
     }
 
-    /// The sliding margins of every tracked mesh's pairs at state y, m (∞ where not tracked).
-    pub(crate) fn sliding_margins(
+    /// The accelerations and mesh forces with every sticking pair's friction left out (λ = 0).
+    pub(crate) fn free_accelerations(
         &self,
         y: &[f64],
         mode: &TrainMode,
-    ) -> [[f64; MAX_PAIRS]; MAX_TRAIN_MESHES] {
-        let mut out = [[f64::INFINITY; MAX_PAIRS]; MAX_TRAIN_MESHES];
-        if !self.tracks_sliding(mode) {
-            return out;
-        }
-        let (dy, free) = self.free_accelerations(y, mode);
-        for (m, mesh) in self.meshes.iter().enumerate() {
-            let pair = &mesh.pair;
-            let mm = &mode.meshes[m];
-            if !pair.tracks_sliding(mm) {
-                continue;
-            }
-            let rot = self.rotations(y, m);
-            let theta = mm.segment.mesh_angle(rot[0]);
-            let v_ref = pair.mesh.kinematics.rb1 * self.speed_ratio[mesh.coordinates[0]] * self.nominal_speed;
-            let wn = pair.coefficients.natural_frequency;
-            let separated = pair.element.has_separation();
-            for (j, p) in mm.pairs().iter().enumerate() {
-                if separated && !p.touching {
-                    continue;
-                }
-                let stick = match p.sliding {
-                    Sliding::Stick => self.sliding_rate(y, &dy, &free[m], m, j).stick_direction(),
-                    _ => 0.0,
-                };
-                out[m][j] =
-                    sliding_margin(p.sliding, pair.sliding_velocity(&rot, theta, p), stick, v_ref, wn);
-            }
-        }
-        out
-    }
-
-    /// Whether any mesh tracks its pairs' sliding (exact-sign friction on the drive flanks).
-    pub(crate) fn tracks_sliding(&self, mode: &TrainMode) -> bool {
-        self.meshes.iter().zip(&mode.meshes).any(|(m, mm)| m.pair.tracks_sliding(mm))
-    }
-
-    /// The accelerations and mesh forces with every sticking pair's friction left out (λ = 0).
-    fn free_accelerations(&self, y: &[f64], mode: &TrainMode) -> ([f64; 32], [MeshForces; MAX_TRAIN_MESHES]) {
+    ) -> ([f64; 32], [MeshForces; MAX_TRAIN_MESHES]) {
         let n = self.coordinate_count();
         let mut dy = [0.0; 32];
         let mut meshes = [MeshForces::default(); MAX_TRAIN_MESHES];
         self.accelerations_with(y, mode, &mut dy[..2 * n], &mut meshes, false);
         (dy, meshes)
     }
+}
 
-    /// The mode after pair j of mesh m ended its sliding state at state y: from slipping, the
-    /// state [`SlidingRate::after_zero`] gives (the other slip direction if rounding returns the
-    /// same); from sticking, slip with λ = sgn A — as for the pair.
-    pub(crate) fn after_sliding_event(&self, y: &[f64], mode: TrainMode, m: usize, j: usize) -> TrainMode {
-        let mut free_mode = mode;
-        free_mode.meshes[m].pairs[j].sliding = Sliding::Stick;
-        let (dy, free) = self.free_accelerations(y, &free_mode);
-        let rate = self.sliding_rate(y, &dy, &free[m], m, j);
-        let next = rate.after_event(mode.meshes[m].pairs[j].sliding);
-        let mut out = mode;
-        out.meshes[m].pairs[j].sliding = next;
-        out
+impl MeshHost for TrainModel {
+    type Mode = TrainMode;
+    type Forces = ([f64; 32], [MeshForces; MAX_TRAIN_MESHES]);
+
+    fn mesh_modes(mode: &TrainMode) -> &[MeshMode] {
+        &mode.meshes[..mode.len]
+    }
+
+    fn mesh_modes_mut(mode: &mut TrainMode) -> &mut [MeshMode] {
+        &mut mode.meshes[..mode.len]
+    }
+
+    fn mesh_pair(&self, m: usize) -> &TorsionalModel {
+        &self.meshes[m].pair
+    }
+
+    fn mesh_rotations(&self, y: &[f64], m: usize) -> [f64; 4] {
+        self.rotations(y, m)
+    }
+
+    fn mesh_deflection(&self, y: &[f64], m: usize) -> f64 {
+        self.meshes[m].pair.dte(&self.rotations(y, m)).0
+    }
+
+    fn reference_speed(&self, m: usize) -> f64 {
+        let mesh = &self.meshes[m];
+        mesh.pair.mesh.kinematics.rb1 * self.speed_ratio[mesh.coordinates[0]] * self.nominal_speed
+    }
+
+    fn free_forces(&self, _t: f64, y: &[f64], mode: &TrainMode) -> Self::Forces {
+        self.free_accelerations(y, mode)
+    }
+
+    fn sliding_rate(&self, f: &Self::Forces, y: &[f64], m: usize, j: usize) -> SlidingRate {
+        self.mesh_sliding_rate(y, &f.0, &f.1[m], m, j)
     }
 }
