@@ -48,3 +48,40 @@ def test_a_sweep_of_a_train_has_the_cli_columns(cli, tmp_path):
         "--out", tmp_path / "s")
     header = (tmp_path / "s" / "results.csv").read_text().splitlines()[0].split(",")
     assert list(df.columns) == header
+
+
+TRAIN_SPEC = """
+base = "examples/two-stage.toml"
+seed = 3
+realisations = 2
+set = ["simulation.duration_s=0.05", "simulation.settle_revolutions=1.0"]
+[signal]
+channel = "dte_s2_m"
+sample_rate_hz = 20000.0
+[[label]]
+kind = "healthy"
+[[label]]
+kind = "root_crack"
+wheel = "p2"
+severity = [1.5]
+[noise_snr_db]
+values = [25.0]
+"""
+
+
+def test_a_data_set_of_a_train_is_the_cli_bytes_with_every_mesh(cli, tmp_path):
+    from geardyn import _geardyn
+
+    frame = gd.dataset(TRAIN_SPEC, jobs=2, root=ROOT, pandas=True)
+    assert len(frame) == 4
+    assert frame["fault_wheel"].isna().tolist() == [True, True, False, False]
+    assert frame["fault_wheel"].tolist()[2:] == ["p2", "p2"]
+    for column in ["ratio", "meshes.s1.dte_m.rms", "meshes.s2.dynamic_factor", "indicators.fm4"]:
+        assert column in frame.columns, column
+    assert len(frame["signal"][0]) == 1001  # 0.05 s at 20 kHz, both ends
+    spec = tmp_path / "spec.toml"
+    spec.write_text(TRAIN_SPEC.replace('"examples/two-stage.toml"', f'"{ROOT / "examples" / "two-stage.toml"}"'))
+    cli("dataset", spec, "--out", tmp_path / "out")
+    plan = _geardyn.DatasetPlan.load(text=TRAIN_SPEC, root=str(ROOT))
+    written = (tmp_path / "out" / "data" / "part-000000.parquet").read_bytes()
+    assert plan.run_chunk(0) == written
