@@ -77,8 +77,10 @@ fn a_sweep_of_a_train_has_every_mesh_in_its_rows() {
 
 #[test]
 fn pair_only_commands_and_broken_trains_are_refused_with_the_key() {
-    let e = fails(&["ste", CASE]);
+    let e = fails(&["wear", CASE, "--cycles", "1000"]);
     assert!(e.contains("a gear train runs with simulate"), "{e}");
+    let e = fails(&["ste", CASE, "--plot", "/tmp/never.png"]);
+    assert!(e.contains("--json"), "{e}");
     let e = fails(&["simulate", CASE, "--out", "/tmp/never", "--set", "mesh.0.wheels=[\"p1\", \"x\"]"]);
     assert!(e.contains("mesh.0.wheels") && e.contains("x"), "{e}");
     let e = fails(&["simulate", CASE, "--out", "/tmp/never", "--set", "operating.drive_wheel=\"g9\""]);
@@ -119,4 +121,26 @@ fn a_data_set_of_a_train_has_every_mesh_and_its_labels() {
         assert!(names.contains(&name), "{name} missing from {names:?}");
     }
     assert!(std::fs::metadata(out.join("data/part-000000.parquet")).unwrap().len() > 1000);
+}
+
+#[test]
+fn ste_of_a_train_gives_each_mesh_at_its_own_torque() {
+    let j: serde_json::Value =
+        serde_json::from_str(&ok(&["ste", CASE, "--json", "--torque-nm", "25,50"])).unwrap();
+    assert_eq!(j["model"], "train");
+    // 50 N m on p1 is 100 N m on p2 (ratio 2 of the first stage).
+    let torques = |m: &str| -> Vec<f64> {
+        j["meshes"][m]["torques_nm"].as_array().unwrap().iter().map(|t| t.as_f64().unwrap()).collect()
+    };
+    assert_eq!(torques("s1"), [25.0, 50.0]);
+    assert_eq!(torques("s2"), [50.0, 100.0]);
+    // At the design torque the static TE's mean is the dynamic run's mean DTE (the golden
+    // summary of examples/two-stage.toml) to within the run's dynamics, 1 %.
+    let golden: serde_json::Value =
+        serde_json::from_str(include_str!("golden/two-stage.summary.json")).unwrap();
+    for m in ["s1", "s2"] {
+        let ste = j["meshes"][m]["results"][1]["mean_m"].as_f64().unwrap();
+        let dte = golden["meshes"][m]["dte_m"]["mean"].as_f64().unwrap();
+        assert!((ste - dte).abs() < 0.01 * dte, "{m}: STE mean {ste} vs DTE mean {dte}");
+    }
 }

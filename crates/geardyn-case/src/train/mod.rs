@@ -228,7 +228,7 @@ pub fn reject_train(case: &Case) -> CaseResult<()> {
         return Err(bad(
             if case.wheels.is_empty() { "mesh" } else { "wheel" },
             "(a gear train)",
-            "this command works on one pair; a gear train runs with simulate, sweep, dataset, modes, geometry, stiffness and friction",
+            "this command works on one pair; a gear train runs with simulate, sweep, dataset, modes, geometry, stiffness, friction and ste",
             "give a pair case ([pair], [pinion], [gear]), or one of those commands",
         ));
     }

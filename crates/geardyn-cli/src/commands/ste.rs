@@ -35,6 +35,9 @@ pub struct SteArgs {
 /// Runs the command.
 pub fn run(path: &Path, overrides: &[String], args: &SteArgs) -> CliResult<()> {
     let loaded = geardyn_case::load::load_case(path, overrides)?;
+    if loaded.case.is_train() {
+        return train(path, &loaded, args);
+    }
     let analysis = ste_analysis(&loaded, args.torques.as_deref())?;
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
@@ -54,6 +57,42 @@ pub fn run(path: &Path, overrides: &[String], args: &SteArgs) -> CliResult<()> {
     } else {
         let wrote = if files.is_empty() { String::new() } else { format!("wrote {}\n", files.join(", ")) };
         print_stdout(&format!("geardyn ste — {}\n\n{}{wrote}", path.display(), to_text(&analysis.report)));
+    }
+    Ok(())
+}
+
+/// `ste` of a gear train: each mesh's STE at its own torque (JSON keyed by mesh, or a table per
+/// mesh). `--torque-nm` gives torques of the drive wheel; each mesh's pinion carries them times
+/// its share (its torque over the drive's at the case's operating point).
+fn train(path: &Path, loaded: &geardyn_case::LoadedCase, args: &SteArgs) -> CliResult<()> {
+    if args.out.is_some() || args.plot.is_some() {
+        return Err(crate::error::CliError::from(geardyn_case::CaseError::Usage(
+            "--out and --plot write one mesh's curves: for a gear train pick the mesh's pair (or use --json, \
+             which reports every mesh)"
+                .into(),
+        )));
+    }
+    let drive = loaded.case.operating.torque_nm;
+    let reports = geardyn_case::train::per_mesh(loaded, |sub| {
+        let share = match (sub.case.operating.torque_nm, drive) {
+            (Some(t), Some(d)) if d != 0.0 => t / d,
+            _ => 1.0,
+        };
+        let torques: Option<Vec<f64>> =
+            args.torques.as_ref().map(|ts| ts.iter().map(|t| t * share).collect());
+        Ok(ste_analysis(sub, torques.as_deref())?.report)
+    })?;
+    if args.json {
+        let text = serde_json::to_string_pretty(&geardyn_case::train::per_mesh_json(&reports))
+            .expect("a report of finite numbers serialises");
+        print_stdout(&format!("{text}\n"));
+    } else {
+        let mut text =
+            format!("geardyn ste — {} (gear train; torques on each mesh's driving wheel)\n", path.display());
+        for (name, r) in &reports {
+            text.push_str(&format!("\nmesh {name}\n{}", to_text(r)));
+        }
+        print_stdout(&text);
     }
     Ok(())
 }
