@@ -592,12 +592,22 @@ impl DifferencedSignal {
 /// rate, order-tracked with θ1, ω1 resampled to its times, the rate of the noise-free record by
 /// central differences (the measured record analysed, the resampling check on the noise-free one).
 pub fn analyse_sensor(p: &Prepared, s: &SensorRun) -> CaseResult<RunAnalysis> {
-    let mut summary = settings(&p.case.analysis, p)?;
+    analyse_sensor_record(settings(&p.case.analysis, p)?, s, "(theta1, omega1)")
+}
+
+/// The analysis of a sensor's record with the settings of its run (`summary`: the wheel
+/// followed, its teeth and speed) at the sensor's own rate; `against` names the rotation the
+/// record is tracked on (the sensor's θ and ω samples), for the summary's `resampling`.
+pub(crate) fn analyse_sensor_record(
+    mut summary: AnalysisSummary,
+    s: &SensorRun,
+    against: &str,
+) -> CaseResult<RunAnalysis> {
     let fs = s.record.sample_rate;
     summary.sample_rate_hz = fs;
     summary.samples_per_revolution = mesh_locked_samples_per_rev(fs, summary.shaft_hz, summary.teeth[0]);
     summary.resampling = format!(
-        "cubic Hermite of the sensor's record of {} (its central-difference rate) against (theta1, omega1)",
+        "cubic Hermite of the sensor's record of {} (its central-difference rate) against {against}",
         s.signal
     );
     let (clean, measured) = (&s.record.clean, &s.record.values);

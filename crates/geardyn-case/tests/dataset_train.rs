@@ -114,8 +114,48 @@ fn a_train_data_set_names_what_it_cannot_do() {
     assert!(text.contains("dte_s2_m"), "{text}");
     let (k, text) = key(&TRAIN.replace("channel = \"dte_s2_m\"", "channel = \"sensor\""));
     assert_eq!(k, "signal.channel");
-    assert!(text.contains("no [sensor] yet"), "{text}");
+    assert!(text.contains("add a [sensor] section"), "{text}");
     // A fault label on a wheel the train does not have.
     let (k, text) = key(&TRAIN.replace("wheel = \"p2\"", "wheel = \"pinion\""));
     assert!(k.starts_with("label.1"), "{k}: {text}");
+}
+
+#[test]
+fn a_train_sensor_record_is_the_sensor_record_of_simulate() {
+    let text = TRAIN
+        .replace(
+            "\"simulation.settle_revolutions=2.0\"]",
+            "\"simulation.settle_revolutions=2.0\", \"sensor.signal=mesh_force_s2_n\", \
+             \"sensor.transfer.natural_frequency_hz=4000\", \"sensor.transfer.damping_ratio=0.05\"]",
+        )
+        .replace(
+            "channel = \"dte_s2_m\"\nsample_rate_hz = 20000.0",
+            "channel = \"sensor\"\nsample_rate_hz = 10000.0",
+        );
+    let ds = dataset(&text).unwrap();
+    assert_eq!(ds.signal_unit(), "N");
+    let planned = &ds.records[2];
+    let record = ds.run(planned).unwrap();
+    assert_eq!(record.sample_rate_hz, 10000.0);
+    // simulate on the record's case, with the record's SNR and noise seed as the sensor's own.
+    let label = &ds.labels[planned.label as usize];
+    let case = record_case(&ds.base, &ds.spec, label, planned).unwrap();
+    let sets = [
+        "sensor.noise_snr_db=30.0".to_string(),
+        format!("sensor.seed={}", planned.noise_seed),
+        "analysis.enabled=true".into(),
+    ];
+    let case = case.with_set(&sets).unwrap();
+    let p = prepare_train(&case).unwrap();
+    let run = geardyn_case::train::simulate_train_observed(&p, |_| Ok::<(), ()>(())).unwrap();
+    let sensor = run.sensor.unwrap();
+    let expected: Vec<f32> = sensor.record.values.iter().map(|&v| v as f32).collect();
+    assert_eq!(expected.len(), 5001, "0.5 s at 10 kHz, both ends");
+    assert_eq!(record.signal, expected, "the record is simulate's sensor record, noise and all");
+    assert_eq!(record.noise_snr_db, Some(30.0));
+    for name in ["indicators.kurtosis", "indicators.fm4", "indicators.rms"] {
+        let expected = run.summary.scalars().into_iter().find(|(n, _)| n == name).unwrap().1;
+        assert!(expected.is_some(), "{name}");
+        assert_eq!(scalar(&record, name), expected, "{name}");
+    }
 }

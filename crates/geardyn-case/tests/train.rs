@@ -306,3 +306,56 @@ fn a_trains_analysis_keys_are_checked() {
         other => panic!("expected a keyed error, got {:?}", other.map(|_| ())),
     }
 }
+
+#[test]
+fn a_trains_sensor_records_its_column_through_the_chain_and_sees_the_fault() {
+    // A sensor on s2's mesh force: a 4 kHz housing resonance, anti-alias filter, 20 kHz, 30 dB.
+    let sensor = [
+        "sensor.signal=\"mesh_force_s2_n\"",
+        "sensor.transfer={natural_frequency_hz=4000.0, damping_ratio=0.05}",
+        "sensor.anti_alias=true",
+        "sensor.sample_rate_hz=20000.0",
+        "sensor.noise_snr_db=30.0",
+        "analysis.signal=\"sensor\"",
+        "simulation.duration_s=1.0",
+    ];
+    let run = |extra: &[&str]| {
+        let sets: Vec<&str> = sensor.iter().chain(extra).copied().collect();
+        let p = prepare_train(&example(&sets)).unwrap();
+        let mut columns = Vec::new();
+        let names = train_channels(&p);
+        let run = geardyn_case::train::simulate_train_observed(&p, |s| -> Result<(), ()> {
+            let mut row = Vec::new();
+            geardyn_case::train::train_row(&p, s, &mut row);
+            columns.push(row[names.iter().position(|c| c.name == "mesh_force_s2_n").unwrap()]);
+            Ok(())
+        })
+        .unwrap();
+        (p, run, columns)
+    };
+    let (p, healthy, force) = run(&[]);
+    // The record is the library's sensor chain on the column, sample for sample.
+    let setup = p.sensor.as_ref().unwrap();
+    let mut chain = geardyn::signal::Sensor::new(setup.options, p.run.sample_rate).unwrap();
+    force.iter().for_each(|&v| chain.push(v));
+    let expected = chain.finish();
+    let record = &healthy.sensor.as_ref().unwrap().record;
+    assert_eq!(record.clean, expected.clean, "the chain on mesh_force_s2_n");
+    assert_eq!(record.clean.len(), 20_001, "1 s at 20 kHz, both ends");
+    let summary = &healthy.summary;
+    let snr = summary.sensor.as_ref().unwrap().snr_db.unwrap();
+    assert!((snr - 30.0).abs() < 1e-9, "{snr}");
+    // Its analysis follows p2 (the signal's mesh's driving wheel) at the sensor's rate.
+    let a = &summary.analysis;
+    assert_eq!((a.signal.0.as_str(), a.wheel.as_deref(), a.sample_rate_hz), ("sensor", Some("p2"), 20000.0));
+    assert_eq!(a.revolutions, 12);
+    let crack = "fault=[{kind=\"root_crack\", wheel=\"p2\", tooth=0, depth_mm=1.5, angle_deg=45.0}]";
+    let (_, faulty, _) = run(&[crack]);
+    let fm4 = |r: &geardyn_case::train::TrainRun| r.summary.indicators.as_ref().and_then(|i| i.fm4).unwrap();
+    assert!(
+        fm4(&faulty) > 1.05 * fm4(&healthy),
+        "FM4 healthy {}, cracked p2 {}",
+        fm4(&healthy),
+        fm4(&faulty)
+    );
+}

@@ -9,6 +9,7 @@ pub mod plan;
 pub mod record;
 pub mod spec;
 pub mod table;
+mod train_record;
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -73,7 +74,7 @@ impl Dataset {
             let label = &self.labels[r.label as usize];
             let case = record::record_case(&self.base, &self.spec, label, r)?;
             if case.case.is_train() {
-                let count = record::preflight_train(&case, &self.spec.signal.channel)
+                let count = train_record::preflight_train(&case, &self.spec.signal.channel)
                     .map_err(|e| record::in_spec_terms(&self.spec, label, r, e))?;
                 samples = samples.max(count);
                 continue;
@@ -176,8 +177,12 @@ impl Dataset {
     /// The unit of the recorded channel.
     pub fn signal_unit(&self) -> String {
         if self.base.case.is_train() {
-            let channels = crate::train::prepare_train(&self.base).map(|p| crate::train::train_channels(&p));
-            let unit = channels.ok().and_then(|c| c.into_iter().find(|c| c.name == self.spec.signal.channel));
+            let Ok(p) = crate::train::prepare_train(&self.base) else { return String::new() };
+            if self.spec.signal.channel == record::SENSOR_SIGNAL {
+                return p.sensor.map_or(String::new(), |s| s.unit);
+            }
+            let channels = crate::train::train_channels(&p);
+            let unit = channels.into_iter().find(|c| c.name == self.spec.signal.channel);
             return unit.map_or(String::new(), |c| c.unit.to_string());
         }
         if self.spec.signal.channel == record::SENSOR_SIGNAL {

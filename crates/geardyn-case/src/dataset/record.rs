@@ -24,6 +24,7 @@ use serde_json::{json, Value};
 
 use super::plan::{label_takes_seed, Label, PlannedRecord};
 use super::spec::{DatasetSpec, HEALTHY};
+use super::train_record::{integrate_train, measure_train, TrainIntegrated};
 use crate::analysis::{analyse_sensor, settings, DifferencedSignal, RunAnalyzer};
 use crate::channels::Channel;
 use crate::error::{CaseError, CaseResult, InvalidKey};
@@ -31,10 +32,6 @@ use crate::load::LoadedCase;
 use crate::pipeline::{prepare_cached, Prepared, StiffnessCache};
 use crate::run::{simulate, simulate_recorded, Recording, Run};
 use crate::sensor::SensorRun;
-use crate::train::{
-    prepare_train, simulate_train_recorded, train_analysis_settings, train_channels, PreparedTrain,
-    TrainAnalyzer, TrainSummary,
-};
 
 /// A finished record.
 #[derive(Debug, Clone)]
@@ -169,15 +166,6 @@ pub fn record_case(
     label: &Label,
     r: &PlannedRecord,
 ) -> CaseResult<LoadedCase> {
-    if spec.signal.channel == SENSOR_SIGNAL && base.case.is_train() {
-        return Err(crate::schema::invalid(
-            "signal.channel",
-            format!("\"{SENSOR_SIGNAL}\""),
-            "a gear train has no [sensor] yet",
-            "name a column of the train, e.g. \"dte_<mesh>_m\"",
-        )
-        .into());
-    }
     if spec.signal.channel == SENSOR_SIGNAL && base.case.sensor.is_none() {
         return Err(needs_sensor().into());
     }
@@ -194,17 +182,6 @@ struct Integrated {
     prepared: Prepared,
     run: Run,
     source: Source,
-}
-
-/// What one integration of a train's physical case gives its records.
-struct TrainIntegrated {
-    analyse: bool,
-    prepared: PreparedTrain,
-    summary: TrainSummary,
-    /// Every column of the run ([`train_channels`]).
-    columns: Vec<Vec<f64>>,
-    /// Which column is the signal.
-    signal: usize,
 }
 
 /// An integration of a pair's or a train's case.
@@ -283,77 +260,6 @@ fn integrate(
     Ok(Integration::Pair(Box::new(Integrated { analyse, prepared, run, source: Source::Channel(recording) })))
 }
 
-/// Builds a train's record case without running it and checks its signal; returns the samples
-/// a record has.
-pub fn preflight_train(case: &LoadedCase, channel: &str) -> CaseResult<u64> {
-    let prepared = prepare_train(case)?;
-    train_analysis_settings(&prepared, &prepared.case.analysis)?;
-    let channels = train_channels(&prepared);
-    if !channels.iter().skip(1).any(|c| c.name == channel) {
-        return Err(unknown_channel(channel, &channels).into());
-    }
-    Ok(prepared.run.grid().map_or(0, |g| g.count))
-}
-
-/// Prepares and runs a train's record case (SPEC §5.5) and keeps every column.
-fn integrate_train(case: &LoadedCase, spec: &DatasetSpec, analyse: bool) -> CaseResult<TrainIntegrated> {
-    let channel = &spec.signal.channel;
-    let prepared = prepare_train(case)?;
-    let channels = train_channels(&prepared);
-    let Some(signal) = channels.iter().position(|c| c.name == *channel).filter(|&i| i > 0) else {
-        return Err(unknown_channel(channel, &channels).into());
-    };
-    let (summary, columns) = simulate_train_recorded(&prepared)?;
-    Ok(TrainIntegrated { analyse, prepared, summary, columns, signal })
-}
-
-/// One record of a train's integration: its noise and the indicators of the noisy signal, as
-/// [`measure`] does for a pair.
-fn measure_train(
-    integrated: &TrainIntegrated,
-    r: &PlannedRecord,
-    check: &mut Option<f64>,
-) -> CaseResult<Record> {
-    let TrainIntegrated { analyse, prepared, summary, columns, signal } = integrated;
-    let started = Instant::now();
-    let clean = &columns[*signal];
-    let noise_rms = r.noise_snr_db.map_or(0.0, |snr| noise_rms_at_snr(clean, snr));
-    let values = with_noise(clean, noise_rms, r.noise_seed);
-    let sensed = Instant::now();
-    let mut summary = summary.clone();
-    if *analyse {
-        let mut section = prepared.case.analysis.clone();
-        section.sensor_noise_rms_m = noise_rms;
-        section.noise_seed = r.noise_seed;
-        let (mut settings, track) = train_analysis_settings(prepared, &section)?;
-        settings.first_sample = Some(0); // the whole record, so the analysed noise is the stored noise
-        let mut analyzer = TrainAnalyzer::with_settings(settings, track, clean.len())?;
-        if let Some(e) = *check {
-            analyzer.with_known_resampling_error(e);
-        }
-        analyzer.push_columns(columns);
-        let analysis = analyzer.finish();
-        *check = check.or(analysis.summary.resampling_error);
-        summary.indicators = analysis.indicators;
-        summary.analysis = analysis.summary;
-    }
-    Ok(Record {
-        planned: r.clone(),
-        speed_rpm: prepared.case.operating.speed_rpm,
-        torque_nm: prepared.case.operating.torque_nm,
-        sample_rate_hz: prepared.run.sample_rate,
-        noise_rms,
-        noise_snr_db: r.noise_snr_db,
-        scalars: summary.scalars(),
-        signal: values,
-        times: StageTimes {
-            integration: Duration::ZERO,
-            sensor: sensed - started,
-            analysis: sensed.elapsed(),
-        },
-    })
-}
-
 /// The error of a `signal.channel` that is neither one of the model's `channels` nor `"sensor"`.
 pub fn unknown_channel(channel: &str, channels: &[Channel]) -> InvalidKey {
     let names: Vec<&str> = channels.iter().map(|c| c.name.as_str()).filter(|&n| n != "t_s").collect();
@@ -417,27 +323,10 @@ fn measure(
             (signal, noise_rms, r.noise_snr_db, prepared.run.sample_rate, sensed, analysis)
         }
         Source::Sensor(sensor) => {
-            let own = prepared.sensor.as_ref().map_or(SensorNoise::None, |s| s.options.noise);
-            let noise = r.noise_snr_db.map_or(own, SensorNoise::SnrDb);
-            let fs = sensor.record.sample_rate;
-            let record = SensorRecord::with_noise(fs, sensor.record.clean.clone(), noise, r.noise_seed);
-            let signal: Vec<f32> = record.values.iter().map(|&v| v as f32).collect();
-            let noise_rms = record.noise_rms;
-            let snr = (noise_rms > 0.0).then(|| 20.0 * (record.signal_std / noise_rms).log10());
-            let snr_db = r.noise_snr_db.or(snr);
+            let n = noisy_sensor(prepared.sensor.as_ref(), sensor, r);
             let sensed = Instant::now();
-            // The integration's run with this record's noisy record (not a clone of the
-            // noise-free one that is then replaced).
-            let measured = SensorRun {
-                signal: sensor.signal.clone(),
-                unit: sensor.unit.clone(),
-                start_s: sensor.start_s,
-                record,
-                theta1_rad: sensor.theta1_rad.clone(),
-                omega1_rad_s: sensor.omega1_rad_s.clone(),
-            };
-            let analysis = analyse.then(|| analyse_sensor(prepared, &measured)).transpose()?;
-            (signal, noise_rms, snr_db, fs, sensed, analysis)
+            let analysis = analyse.then(|| analyse_sensor(prepared, &n.measured)).transpose()?;
+            (n.signal, n.noise_rms, n.snr_db, sensor.record.sample_rate, sensed, analysis)
         }
     };
     if let Some(a) = analysis {
@@ -459,6 +348,44 @@ fn measure(
             analysis: sensed.elapsed(),
         },
     })
+}
+
+/// A sensor record with a data-set record's noise.
+pub(crate) struct NoisySensor {
+    /// The integration's sensor run with this record's noisy record (not a clone of the
+    /// noise-free one that is then replaced).
+    pub(crate) measured: SensorRun,
+    /// Its values as float32.
+    pub(crate) signal: Vec<f32>,
+    /// RMS of the noise.
+    pub(crate) noise_rms: f64,
+    /// The record's SNR: the `noise_snr_db` axis, else that of the sensor's own noise.
+    pub(crate) snr_db: Option<f64>,
+}
+
+/// The sensor's noise-free record with record r's noise: its `noise_snr_db`, else the sensor's
+/// own noise (`setup`), drawn from the record's noise seed.
+pub(crate) fn noisy_sensor(
+    setup: Option<&crate::sensor::SensorSetup>,
+    sensor: &SensorRun,
+    r: &PlannedRecord,
+) -> NoisySensor {
+    let own = setup.map_or(SensorNoise::None, |s| s.options.noise);
+    let noise = r.noise_snr_db.map_or(own, SensorNoise::SnrDb);
+    let fs = sensor.record.sample_rate;
+    let record = SensorRecord::with_noise(fs, sensor.record.clean.clone(), noise, r.noise_seed);
+    let signal: Vec<f32> = record.values.iter().map(|&v| v as f32).collect();
+    let noise_rms = record.noise_rms;
+    let snr = (noise_rms > 0.0).then(|| 20.0 * (record.signal_std / noise_rms).log10());
+    let measured = SensorRun {
+        signal: sensor.signal.clone(),
+        unit: sensor.unit.clone(),
+        start_s: sensor.start_s,
+        record,
+        theta1_rad: sensor.theta1_rad.clone(),
+        omega1_rad_s: sensor.omega1_rad_s.clone(),
+    };
+    NoisySensor { measured, signal, noise_rms, snr_db: r.noise_snr_db.or(snr) }
 }
 
 /// Feeds the clean channel to the analyzer (which adds the noise itself): the DTE with its exact

@@ -21,9 +21,12 @@ use geardyn::signal::resample::mesh_locked_samples_per_rev;
 use super::run::train_channels;
 use super::PreparedTrain;
 use crate::analysis::RunAnalyzer;
-use crate::analysis::{check_section, pitch_point_angle, AnalysisSummary, DifferencedSignal, RunAnalysis};
+use crate::analysis::{
+    analyse_sensor_record, check_section, pitch_point_angle, AnalysisSummary, DifferencedSignal, RunAnalysis,
+};
 use crate::error::CaseResult;
 use crate::schema::{invalid, AnalysisSection, AnalysisSignalName, ToothSelector};
+use crate::sensor::SensorRun;
 
 /// Where the analysed signal and the followed wheel's rotation are in a train's row
 /// ([`super::train_row`]).
@@ -50,17 +53,22 @@ pub fn train_analysis_settings(
     let names: Vec<String> = train_channels(p).into_iter().map(|c| c.name).collect();
     let position = |name: &str| names.iter().position(|n| n == name);
     let signal = &section.signal;
-    if signal.is_sensor() {
-        return Err(invalid(
-            "analysis.signal",
-            &signal.0,
-            "a gear train has no [sensor] yet",
-            "analyse a column of the train, e.g. \"dte_<mesh>_m\"",
-        )
-        .into());
-    }
-    // `dte` is the first mesh's DTE (`dte_m`, the pair's column, is not a train's).
-    let column = if signal.0 == "dte" { format!("dte_{}_m", model.meshes[0].name) } else { signal.0.clone() };
+    // `dte` is the first mesh's DTE (`dte_m`, the pair's column, is not a train's); `sensor` the
+    // [sensor]'s record, analysed as its column would be.
+    let column = match (signal.0.as_str(), &p.sensor) {
+        ("dte", _) => format!("dte_{}_m", model.meshes[0].name),
+        ("sensor", Some(sensor)) => sensor.signal.clone(),
+        ("sensor", None) => {
+            return Err(invalid(
+                "analysis.signal",
+                &signal.0,
+                "`sensor` analyses the record of [sensor], and this case has none",
+                "add a [sensor] section (e.g. signal = \"mesh_force_s2_n\", sample_rate_hz = 20000) or analyse a column",
+            )
+            .into())
+        }
+        _ => signal.0.clone(),
+    };
     let Some(value) = position(&column).filter(|&i| i > 0) else {
         return Err(invalid(
             "analysis.signal",
@@ -111,7 +119,7 @@ pub fn train_analysis_settings(
         }
     };
     let summary = AnalysisSummary {
-        signal: AnalysisSignalName(column),
+        signal: if signal.is_sensor() { signal.clone() } else { AnalysisSignalName(column) },
         sensor_noise_rms_m: section.sensor_noise_rms_m,
         noise_seed: section.noise_seed,
         sample_rate_hz: p.run.sample_rate,
@@ -198,10 +206,11 @@ pub struct TrainAnalyzer {
 }
 
 impl TrainAnalyzer {
-    /// The analyzer of a record of `samples` rows (None when `[analysis] enabled = false`).
+    /// The analyzer of a record of `samples` rows (None when `[analysis] enabled = false`, or
+    /// for the sensor's record, analysed after the run: [`analyse_train_sensor`]).
     pub fn new(p: &PreparedTrain, samples: usize) -> CaseResult<Option<TrainAnalyzer>> {
         let (summary, track) = train_analysis_settings(p, &p.case.analysis)?;
-        if !p.case.analysis.enabled {
+        if !p.case.analysis.enabled || p.case.analysis.signal.is_sensor() {
             return Ok(None);
         }
         TrainAnalyzer::with_settings(summary, track, samples).map(Some)
@@ -259,4 +268,19 @@ pub fn skipped_train_analysis(p: &PreparedTrain) -> CaseResult<AnalysisSummary> 
     let (mut summary, _) = train_analysis_settings(p, &p.case.analysis)?;
     summary.warnings.push("indicators omitted: [analysis] enabled = false".into());
     Ok(summary)
+}
+
+/// The followed wheel's θ and ω columns of a train's row (what a sensor records beside its
+/// signal, for the order tracking of its record).
+pub fn followed_rotation(p: &PreparedTrain) -> CaseResult<(usize, usize)> {
+    let (_, track) = train_analysis_settings(p, &p.case.analysis)?;
+    Ok((track.theta, track.omega))
+}
+
+/// The analysis of a train's `[sensor]` record (`[analysis] signal = "sensor"`): tracked on the
+/// followed wheel's rotation at the sensor's samples.
+pub fn analyse_train_sensor(p: &PreparedTrain, s: &SensorRun) -> CaseResult<RunAnalysis> {
+    let (summary, _) = train_analysis_settings(p, &p.case.analysis)?;
+    let wheel = summary.wheel.clone().unwrap_or_default();
+    analyse_sensor_record(summary, s, &format!("(theta_{wheel}_rad, omega_{wheel}_rad_s)"))
 }

@@ -179,7 +179,6 @@ fn unsupported(case: &Case) -> CaseResult<()> {
     let keys = [
         ("model.kind", case.model != Default::default(), "a train runs the torsional model (the lateral-torsional train is not built yet)"),
         ("driveline", case.driveline.is_some(), "a train's drive line is its [[shaft]] entries (give the motor and load as wheels on flexible shafts)"),
-        ("sensor", case.sensor.is_some(), "the synthetic sensor is not built for trains yet"),
         ("operating.speed_profile", op.speed_profile.is_some(), "operating profiles are not built for trains yet"),
         ("operating.load_profile", op.load_profile.is_some(), "operating profiles are not built for trains yet"),
         ("operating.speed_fluctuation", op.speed_fluctuation.is_some(), "speed fluctuation is not built for trains yet"),

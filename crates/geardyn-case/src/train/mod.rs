@@ -17,10 +17,10 @@ use crate::load::LoadedCase;
 use crate::schema::{invalid, Case, DriveName, OperatingSection, WheelSection};
 use crate::simulation::{run_options, RunContext};
 
-pub use analysis::{train_analysis_settings, TrainAnalyzer, TrainTrack};
+pub use analysis::{analyse_train_sensor, train_analysis_settings, TrainAnalyzer, TrainTrack};
 pub use run::{
     simulate_train_observed, simulate_train_recorded, train_channels, train_row, train_summary_row,
-    train_sweep_columns, MeshSummary, TrainSummary,
+    train_sweep_columns, MeshSummary, TrainRun, TrainSummary,
 };
 
 /// A train case built: the model and its run options.
@@ -34,6 +34,8 @@ pub struct PreparedTrain {
     pub geometries: Vec<Geometry>,
     /// Duration, sampling, solver.
     pub run: RunOptions,
+    /// The `[sensor]` on one of the train's columns (None without it).
+    pub sensor: Option<crate::sensor::SensorSetup>,
 }
 
 /// Builds a train case's model (see the module doc).
@@ -114,7 +116,10 @@ pub fn prepare_train(loaded: &LoadedCase) -> CaseResult<PreparedTrain> {
         profile_end: None,
     };
     let run = run_options(&case.simulation, &ctx)?;
-    Ok(PreparedTrain { case: case.clone(), model, geometries, run })
+    let mut prepared = PreparedTrain { case: case.clone(), model, geometries, run, sensor: None };
+    prepared.sensor =
+        crate::sensor::sensor_setup(case, &train_channels(&prepared), prepared.run.sample_rate)?;
+    Ok(prepared)
 }
 
 fn train_error(e: geardyn::Error) -> CaseError {

@@ -5,11 +5,12 @@ use geardyn::dynamics::{simulate_train, TrainSample};
 use geardyn::solver::SolverStats;
 use serde::Serialize;
 
-use super::analysis::{skipped_train_analysis, TrainAnalyzer};
+use super::analysis::{analyse_train_sensor, followed_rotation, skipped_train_analysis, TrainAnalyzer};
 use super::PreparedTrain;
 use crate::analysis::AnalysisSummary;
 use crate::channels::Channel;
 use crate::error::{CaseError, CaseResult};
+use crate::sensor::{SensorRun, SensorSummary, StreamingSensor};
 use crate::summary::{DteStats, ForceStats, Running};
 
 /// The columns of a train's time series, in order.
@@ -99,6 +100,18 @@ pub struct TrainSummary {
     pub indicators: Option<geardyn::signal::Indicators>,
     /// How the indicators were computed (signal, wheel followed), and why any is missing.
     pub analysis: AnalysisSummary,
+    /// The synthetic sensor's settings and what it measured (`[sensor]`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sensor: Option<SensorSummary>,
+}
+
+/// A finished train run: its summary and its sensor's record.
+#[derive(Debug, Clone)]
+pub struct TrainRun {
+    /// `summary.json`.
+    pub summary: TrainSummary,
+    /// What `[sensor]` recorded (`sensor.csv`).
+    pub sensor: Option<SensorRun>,
 }
 
 /// `run` of a train's summary.
@@ -137,12 +150,12 @@ pub mod indexmap_like {
 }
 
 /// Runs a prepared train, handing every sample to `observe` (the CLI's writers); returns the
-/// summary. An observer error stops the run and is returned as `Err(Ok(e))`; a model error as
+/// summary and the sensor's record. An observer error stops the run and is returned as `Err(Ok(e))`; a model error as
 /// `Err(Err(e))`.
 pub fn simulate_train_observed<E>(
     p: &PreparedTrain,
     mut observe: impl FnMut(&TrainSample) -> Result<(), E>,
-) -> Result<TrainSummary, Result<E, CaseError>> {
+) -> Result<TrainRun, Result<E, CaseError>> {
     let model = &p.model;
     let count = model.meshes.len();
     let mut dte = vec![Running::default(); count];
@@ -151,15 +164,23 @@ pub fn simulate_train_observed<E>(
     let mut failure = None;
     let expected = p.run.grid().map(|g| g.count as usize).unwrap_or(0);
     let mut analyzer = TrainAnalyzer::new(p, expected).map_err(Err)?;
+    let mut sensor =
+        p.sensor.as_ref().map(|s| StreamingSensor::new(s, p.run.sample_rate)).transpose().map_err(Err)?;
+    let (theta, omega) = followed_rotation(p).map_err(Err)?;
     let mut row = Vec::new();
     let stats = simulate_train(model, &p.run, |s: &TrainSample| {
         for (m, mesh) in s.meshes.iter().enumerate() {
             dte[m].push(mesh.dte);
             force[m].push(mesh.mesh_force);
         }
-        if let Some(a) = &mut analyzer {
+        if analyzer.is_some() || sensor.is_some() {
             train_row(p, s, &mut row);
+        }
+        if let Some(a) = &mut analyzer {
             a.push(&row);
+        }
+        if let Some(sensor) = &mut sensor {
+            sensor.push(s.t, row[theta], row[omega], &row);
         }
         samples += 1;
         match observe(s) {
@@ -174,12 +195,17 @@ pub fn simulate_train_observed<E>(
     if let Some(e) = failure {
         return Err(Ok(e));
     }
-    let (indicators, analysis) = match analyzer {
-        Some(a) => {
+    let sensor = sensor.map(StreamingSensor::finish);
+    let (indicators, analysis) = match (analyzer, &sensor) {
+        (Some(a), _) => {
             let done = a.finish();
             (done.indicators, done.summary)
         }
-        None => (None, skipped_train_analysis(p).map_err(Err)?),
+        (None, Some(s)) if p.case.analysis.enabled => {
+            let done = analyse_train_sensor(p, s).map_err(Err)?;
+            (done.indicators, done.summary)
+        }
+        (None, _) => (None, skipped_train_analysis(p).map_err(Err)?),
     };
     let meshes = model
         .meshes
@@ -205,7 +231,7 @@ pub fn simulate_train_observed<E>(
             (mesh.name.clone(), summary)
         })
         .collect();
-    Ok(TrainSummary {
+    let summary = TrainSummary {
         model: "train",
         ratio: model.overall_ratio(),
         meshes: indexmap_like::Meshes(meshes),
@@ -219,7 +245,9 @@ pub fn simulate_train_observed<E>(
         },
         indicators,
         analysis,
-    })
+        sensor: p.sensor.as_ref().zip(sensor.as_ref()).map(|(setup, run)| SensorSummary::new(setup, run)),
+    };
+    Ok(TrainRun { summary, sensor })
 }
 
 /// Runs a prepared train and keeps every channel in memory, one vector per column of
@@ -228,7 +256,7 @@ pub fn simulate_train_recorded(p: &PreparedTrain) -> CaseResult<(TrainSummary, V
     let count = p.run.grid().map(|g| g.count as usize).unwrap_or(0);
     let mut columns: Vec<Vec<f64>> = train_channels(p).iter().map(|_| Vec::with_capacity(count)).collect();
     let mut row = Vec::new();
-    let summary = simulate_train_observed(p, |s| -> Result<(), ()> {
+    let run = simulate_train_observed(p, |s| -> Result<(), ()> {
         train_row(p, s, &mut row);
         for (c, v) in columns.iter_mut().zip(&row) {
             c.push(*v);
@@ -236,7 +264,7 @@ pub fn simulate_train_recorded(p: &PreparedTrain) -> CaseResult<(TrainSummary, V
         Ok(())
     })
     .map_err(|e| e.err().unwrap_or(CaseError::Usage("the run stopped".into())))?;
-    Ok((summary, columns))
+    Ok((run.summary, columns))
 }
 
 /// The statistics of each mesh in a sweep's `results.csv`: `meshes.<name>.<stat>` (SPEC §5.5).
@@ -303,9 +331,9 @@ impl TrainSummary {
 /// A train case's sweep row: simulated as `simulate` would, without its time series.
 pub fn train_summary_row(case: &crate::load::LoadedCase) -> Result<Vec<(String, f64)>, String> {
     let p = super::prepare_train(case).map_err(|e| e.to_string())?;
-    let summary = simulate_train_observed(&p, |_| Ok::<(), ()>(())).map_err(|e| match e {
+    let run = simulate_train_observed(&p, |_| Ok::<(), ()>(())).map_err(|e| match e {
         Ok(()) => "the run stopped".to_string(),
         Err(e) => e.to_string(),
     })?;
-    Ok(summary.scalars().into_iter().filter_map(|(c, v)| Some((c, v?))).collect())
+    Ok(run.summary.scalars().into_iter().filter_map(|(c, v)| Some((c, v?))).collect())
 }

@@ -179,7 +179,7 @@ fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
 
 /// DIR/sensor.csv: the `[sensor]` record, columns `t_s` and the channel the sensor saw (its
 /// name, in its unit), at the sensor's sample rate.
-fn write_sensor(sensor: &geardyn_case::SensorRun, dir: &Path) -> CliResult<()> {
+pub(super) fn write_sensor(sensor: &geardyn_case::SensorRun, dir: &Path) -> CliResult<()> {
     let names = ["t_s".to_string(), sensor.signal.clone()];
     let mut csv = CsvWriter::create(&dir.join("sensor.csv"), &names)?;
     for (t, v) in sensor.times().iter().zip(&sensor.record.values) {

@@ -22,7 +22,7 @@ pub fn run(path: &std::path::Path, loaded: &LoadedCase, args: &SimulateArgs) -> 
     let summary = write_outputs(&p, args)?;
     let elapsed = started.elapsed().as_secs_f64();
     let mut text = format!(
-        "geardyn simulate — {} (gear train: {} wheels, {} meshes, ratio {:.4})\nwrote {} ({} rows × {} columns){}, summary.json{}\n",
+        "geardyn simulate — {} (gear train: {} wheels, {} meshes, ratio {:.4})\nwrote {} ({} rows × {} columns){}{}, summary.json{}\n",
         path.display(),
         p.model.wheel_names.len(),
         p.model.meshes.len(),
@@ -31,6 +31,10 @@ pub fn run(path: &std::path::Path, loaded: &LoadedCase, args: &SimulateArgs) -> 
         summary.run.samples,
         summary.run.columns.len(),
         if args.npy { ", timeseries.npy" } else { "" },
+        match &summary.sensor {
+            Some(s) => format!(", sensor.csv ({} rows of {} at {} Hz)", s.samples, s.signal, s.sample_rate_hz),
+            None => String::new(),
+        },
         if args.plot { ", pictures response.png, spectrum.png (and .svg)" } else { "" },
     );
     text.push_str(&format!("solver {}\n", summary.solver));
@@ -101,16 +105,20 @@ fn write_outputs(p: &PreparedTrain, args: &SimulateArgs) -> CliResult<TrainSumma
         }
         Ok(())
     };
-    let summary = simulate_train_observed(p, observe).map_err(|e| match e {
+    let run = simulate_train_observed(p, observe).map_err(|e| match e {
         Ok(observer) => observer,
         Err(case) => CliError::from(case),
     })?;
+    let summary = run.summary;
     if let Some(bar) = progress {
         bar.finish_and_clear();
     }
     csv.commit()?;
     if let Some(n) = npy {
         n.commit()?;
+    }
+    if let Some(sensor) = &run.sensor {
+        super::write_sensor(sensor, &args.out)?;
     }
     let json = serde_json::to_string_pretty(&summary).expect("a summary of finite numbers serialises");
     write_atomic(&args.out.join("summary.json"), format!("{json}\n").as_bytes())?;
