@@ -260,16 +260,7 @@ fn train(path: &Path, loaded: &geardyn_case::LoadedCase, outputs: &Outputs<'_>) 
         )));
     }
     let reports = geardyn_case::train::per_mesh(loaded, |sub| Ok(friction_analysis(sub)?.report))?;
-    if outputs.json {
-        let text = serde_json::to_string_pretty(&geardyn_case::train::per_mesh_json(&reports))
-            .expect("a report of finite numbers serialises");
-        print_stdout(&format!("{text}\n"));
-    } else {
-        let mut text = format!("geardyn friction — {} (gear train)\n", path.display());
-        for (name, r) in &reports {
-            text.push_str(&format!("\nmesh {name}\n{}", to_text(r)));
-        }
-        print_stdout(&text);
-    }
+    let heading = format!("geardyn friction — {} (gear train)", path.display());
+    crate::output::print_per_mesh(&heading, &reports, outputs.json, to_text);
     Ok(())
 }

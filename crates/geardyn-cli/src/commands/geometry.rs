@@ -13,17 +13,8 @@ pub fn run(path: &Path, overrides: &[String], json: bool) -> CliResult<()> {
     let loaded = geardyn_case::load::load_case(path, overrides)?;
     if loaded.case.is_train() {
         let reports = geardyn_case::train::per_mesh(&loaded, geometry_report)?;
-        if json {
-            let text = serde_json::to_string_pretty(&geardyn_case::train::per_mesh_json(&reports))
-                .expect("a report of finite numbers serialises");
-            print_stdout(&format!("{text}\n"));
-        } else {
-            let mut text = format!("geardyn geometry — {} (gear train)\n", path.display());
-            for (name, r) in &reports {
-                text.push_str(&format!("\nmesh {name}\n{}", geometry_text(r)));
-            }
-            print_stdout(&text);
-        }
+        let heading = format!("geardyn geometry — {} (gear train)", path.display());
+        crate::output::print_per_mesh(&heading, &reports, json, geometry_text);
         return Ok(());
     }
     let report = geometry_report(&loaded)?;

@@ -82,18 +82,8 @@ fn train(path: &Path, loaded: &geardyn_case::LoadedCase, args: &SteArgs) -> CliR
             args.torques.as_ref().map(|ts| ts.iter().map(|t| t * share).collect());
         Ok(ste_analysis(sub, torques.as_deref())?.report)
     })?;
-    if args.json {
-        let text = serde_json::to_string_pretty(&geardyn_case::train::per_mesh_json(&reports))
-            .expect("a report of finite numbers serialises");
-        print_stdout(&format!("{text}\n"));
-    } else {
-        let mut text =
-            format!("geardyn ste — {} (gear train; torques on each mesh's driving wheel)\n", path.display());
-        for (name, r) in &reports {
-            text.push_str(&format!("\nmesh {name}\n{}", to_text(r)));
-        }
-        print_stdout(&text);
-    }
+    let heading = format!("geardyn ste — {} (gear train; torques on each mesh's driving wheel)", path.display());
+    crate::output::print_per_mesh(&heading, &reports, args.json, to_text);
     Ok(())
 }
 

@@ -260,6 +260,28 @@ pub fn wrote(files: &[Option<&Path>]) -> String {
     }
 }
 
+/// Prints a pair report of every mesh of a gear train: JSON `{"model": "train", "meshes":
+/// {name: report}}` with `json`, else a heading (`geardyn <command> — <path> (<what>)`) and a
+/// table per mesh.
+pub fn print_per_mesh<T: serde::Serialize>(
+    heading: &str,
+    reports: &[(String, T)],
+    json: bool,
+    text: impl Fn(&T) -> String,
+) {
+    if json {
+        let out = serde_json::to_string_pretty(&geardyn_case::train::per_mesh_json(reports))
+            .expect("a report of finite numbers serialises");
+        print_stdout(&format!("{out}\n"));
+    } else {
+        let mut out = format!("{heading}\n");
+        for (name, r) in reports {
+            out.push_str(&format!("\nmesh {name}\n{}", text(r)));
+        }
+        print_stdout(&out);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
