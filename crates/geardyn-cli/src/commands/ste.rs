@@ -82,7 +82,8 @@ fn train(path: &Path, loaded: &geardyn_case::LoadedCase, args: &SteArgs) -> CliR
             args.torques.as_ref().map(|ts| ts.iter().map(|t| t * share).collect());
         Ok(ste_analysis(sub, torques.as_deref())?.report)
     })?;
-    let heading = format!("geardyn ste — {} (gear train; torques on each mesh's driving wheel)", path.display());
+    let heading =
+        format!("geardyn ste — {} (gear train; torques on each mesh's driving wheel)", path.display());
     crate::output::print_per_mesh(&heading, &reports, args.json, to_text);
     Ok(())
 }

@@ -101,6 +101,63 @@ impl NpyWriter {
     }
 }
 
+/// A run's DIR/timeseries.csv (and DIR/timeseries.npy) while it streams: both created (their
+/// temporary files) and the disk's free space checked before the run, one row per sample, a
+/// progress bar moved every 4096 rows, both renamed into place at the end.
+pub struct TimeseriesFiles {
+    csv: CsvWriter,
+    npy: Option<NpyWriter>,
+    progress: Option<indicatif::ProgressBar>,
+    written: u64,
+}
+
+impl TimeseriesFiles {
+    /// For `count` rows of the columns `names` in `dir` (with `.npy` when `npy`).
+    pub fn create(
+        dir: &Path,
+        names: &[String],
+        count: u64,
+        npy: bool,
+        progress: Option<indicatif::ProgressBar>,
+    ) -> CliResult<TimeseriesFiles> {
+        let csv = CsvWriter::create(&dir.join("timeseries.csv"), names)?;
+        let npy = match npy {
+            true => Some(NpyWriter::create(&dir.join("timeseries.npy"), count, names.len())?),
+            false => None,
+        };
+        let bytes = super::timeseries_bytes(count, names.len(), npy.is_some());
+        super::check_free_space(dir, bytes, "the time series (timeseries.csv/.npy)")?;
+        Ok(TimeseriesFiles { csv, npy, progress, written: 0 })
+    }
+
+    /// Writes one row.
+    pub fn write(&mut self, values: &[f64]) -> CliResult<()> {
+        self.csv.write(values)?;
+        if let Some(n) = self.npy.as_mut() {
+            n.write(values)?;
+        }
+        self.written += 1;
+        if let Some(bar) = &self.progress {
+            if self.written % 4096 == 0 {
+                bar.set_position(self.written);
+            }
+        }
+        Ok(())
+    }
+
+    /// Clears the progress bar and moves the files into place.
+    pub fn commit(self) -> CliResult<()> {
+        if let Some(bar) = self.progress {
+            bar.finish_and_clear();
+        }
+        self.csv.commit()?;
+        if let Some(n) = self.npy {
+            n.commit()?;
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

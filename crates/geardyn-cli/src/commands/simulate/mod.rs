@@ -10,8 +10,8 @@ use geardyn::dynamics::CoupledSample;
 use geardyn_case::{prepare, simulate_observed, Prepared, Run, RunError, Summary};
 
 use crate::error::{CliError, CliResult};
-use crate::output::timeseries::{CsvWriter, NpyWriter};
-use crate::output::{check_free_space, print_stdout, shown, timeseries_bytes, write_atomic};
+use crate::output::timeseries::{CsvWriter, TimeseriesFiles};
+use crate::output::{print_stdout, shown, write_atomic};
 use crate::plot::response::{response_plot, Traces};
 
 mod train;
@@ -123,34 +123,14 @@ fn indicator_line(summary: &Summary) -> String {
 fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
     let names: Vec<String> = p.channels().into_iter().map(|c| c.name).collect();
     let count = p.sample_count()?;
-    let mut csv = CsvWriter::create(&args.out.join("timeseries.csv"), &names)?;
-    let mut npy = match args.npy {
-        true => Some(NpyWriter::create(&args.out.join("timeseries.npy"), count, names.len())?),
-        false => None,
-    };
-    check_free_space(
-        &args.out,
-        timeseries_bytes(count, names.len(), args.npy),
-        "the time series (timeseries.csv/.npy)",
-    )?;
-    let progress = progress_bar(count);
+    let mut files = TimeseriesFiles::create(&args.out, &names, count, args.npy, progress_bar(count))?;
     let mut plot = Traces::default();
     let mut values = Vec::with_capacity(names.len());
-    let mut written = 0u64;
     let observe = |s: &CoupledSample| -> CliResult<()> {
         p.row(s, &mut values);
-        csv.write(&values)?;
-        if let Some(n) = npy.as_mut() {
-            n.write(&values)?;
-        }
+        files.write(&values)?;
         if args.plot {
             plot.push(s);
-        }
-        written += 1;
-        if let Some(bar) = &progress {
-            if written % 4096 == 0 {
-                bar.set_position(written);
-            }
         }
         Ok(())
     };
@@ -158,13 +138,7 @@ fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
         RunError::Case(e) => CliError::from(e),
         RunError::Observer(e) => e,
     })?;
-    if let Some(bar) = progress {
-        bar.finish_and_clear();
-    }
-    csv.commit()?;
-    if let Some(n) = npy {
-        n.commit()?;
-    }
+    files.commit()?;
     if let Some(sensor) = &run.sensor {
         write_sensor(sensor, &args.out)?;
     }

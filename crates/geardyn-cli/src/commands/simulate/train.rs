@@ -11,8 +11,8 @@ use geardyn_case::LoadedCase;
 
 use super::SimulateArgs;
 use crate::error::{CliError, CliResult};
-use crate::output::timeseries::{CsvWriter, NpyWriter};
-use crate::output::{check_free_space, print_stdout, shown, timeseries_bytes, write_atomic};
+use crate::output::timeseries::TimeseriesFiles;
+use crate::output::{print_stdout, shown, write_atomic};
 use crate::plot::train::{train_response_figure, train_spectrum_figure, TrainTraces};
 
 /// Runs a train case and writes its files.
@@ -74,34 +74,14 @@ fn write_outputs(p: &PreparedTrain, args: &SimulateArgs) -> CliResult<TrainSumma
             CliError::from(geardyn_case::CaseError::Model { context: "the output grid".into(), source: e })
         })?
         .count;
-    let mut csv = CsvWriter::create(&args.out.join("timeseries.csv"), &names)?;
-    let mut npy = match args.npy {
-        true => Some(NpyWriter::create(&args.out.join("timeseries.npy"), count, names.len())?),
-        false => None,
-    };
-    check_free_space(
-        &args.out,
-        timeseries_bytes(count, names.len(), args.npy),
-        "the time series (timeseries.csv/.npy)",
-    )?;
-    let progress = super::progress_bar(count);
+    let mut files = TimeseriesFiles::create(&args.out, &names, count, args.npy, super::progress_bar(count))?;
     let mut traces = TrainTraces::default();
     let mut values = Vec::with_capacity(names.len());
-    let mut written = 0u64;
     let observe = |s: &TrainSample| -> CliResult<()> {
         train_row(p, s, &mut values);
-        csv.write(&values)?;
-        if let Some(n) = npy.as_mut() {
-            n.write(&values)?;
-        }
+        files.write(&values)?;
         if args.plot {
             traces.push(s);
-        }
-        written += 1;
-        if let Some(bar) = &progress {
-            if written % 4096 == 0 {
-                bar.set_position(written);
-            }
         }
         Ok(())
     };
@@ -110,13 +90,7 @@ fn write_outputs(p: &PreparedTrain, args: &SimulateArgs) -> CliResult<TrainSumma
         Err(case) => CliError::from(case),
     })?;
     let summary = run.summary;
-    if let Some(bar) = progress {
-        bar.finish_and_clear();
-    }
-    csv.commit()?;
-    if let Some(n) = npy {
-        n.commit()?;
-    }
+    files.commit()?;
     if let Some(sensor) = &run.sensor {
         super::write_sensor(sensor, &args.out)?;
     }
