@@ -149,13 +149,69 @@ pub fn parse_case(text: &str, path: &Path, overrides: &[String]) -> CaseResult<C
         path: path.to_path_buf(),
         message: with_hint(&e.to_string()),
     };
-    let case: Case = toml::from_str(text).map_err(parse_error)?;
-    let table: Table = toml::from_str(text).map_err(parse_error)?;
+    let mut table: Table = toml::from_str(text).map_err(parse_error)?;
+    let case: Case = if fold_wheel_tables(&mut table)
+        .map_err(|message| CaseError::Parse { path: path.to_path_buf(), message })?
+    {
+        Case::deserialize(Value::Table(table.clone()))
+            .map_err(|e| CaseError::Parse { path: path.to_path_buf(), message: with_hint(&e.to_string()) })?
+    } else {
+        toml::from_str(text).map_err(parse_error)?
+    };
     if overrides.is_empty() {
         check_sections(&table, &case_table(&case))?;
         return Ok(case);
     }
     apply_overrides(table, path, overrides)
+}
+
+/// The sub-tables a train's wheel takes under its own name (SPEC §5.5: `[p2.errors]`,
+/// `[p2.modification]`, as `[pinion.errors]` for a pair).
+const WHEEL_TABLES: [&str; 2] = ["errors", "modification"];
+
+/// The index of the `[[wheel]]` named `name` in a case's TOML tree.
+fn wheel_index(table: &Table, name: &str) -> Option<usize> {
+    let wheels = table.get("wheel")?.as_array()?;
+    wheels.iter().position(|w| w.get("name").and_then(Value::as_str) == Some(name))
+}
+
+/// Moves each top-level `[<wheel name>]` table of `errors`/`modification` sub-tables into that
+/// `[[wheel]]` entry; true when one moved. A sub-table given both ways is an error.
+fn fold_wheel_tables(table: &mut Table) -> Result<bool, String> {
+    let named: Vec<(String, usize)> = table
+        .iter()
+        .filter(|(_, v)| {
+            v.as_table()
+                .is_some_and(|t| !t.is_empty() && t.keys().all(|k| WHEEL_TABLES.contains(&k.as_str())))
+        })
+        .filter_map(|(k, _)| Some((k.clone(), wheel_index(table, k)?)))
+        .collect();
+    for (name, i) in &named {
+        let Some(Value::Table(sub)) = table.remove(name) else { continue };
+        let Some(Value::Table(wheel)) = table.get_mut("wheel").and_then(|w| w.as_array_mut()?.get_mut(*i))
+        else {
+            continue;
+        };
+        for (key, value) in sub {
+            if wheel.contains_key(&key) {
+                return Err(format!(
+                    "`[{name}.{key}]` and the [[wheel]] entry named \"{name}\" both give `{key}`\nkeep one of them"
+                ));
+            }
+            wheel.insert(key, value);
+        }
+    }
+    Ok(!named.is_empty())
+}
+
+/// `<wheel name>.errors.…` / `<wheel name>.modification.…` of a train as `wheel.<i>.…`.
+fn wheel_key_path(table: &Table, path: &str) -> Option<String> {
+    let (name, rest) = path.split_once('.')?;
+    let sub = rest.split('.').next()?;
+    if table.contains_key(name) || !WHEEL_TABLES.contains(&sub) {
+        return None;
+    }
+    Some(format!("wheel.{}.{rest}", wheel_index(table, name)?))
 }
 
 /// Applies `key.path=value` overrides to a case's TOML tree, checking the schema after each.
@@ -222,6 +278,8 @@ fn set_key(
     given: &mut Vec<String>,
 ) -> CaseResult<()> {
     let fail = |message: String| CaseError::Override { arg: arg.to_string(), message };
+    let aliased = wheel_key_path(table, path);
+    let path = aliased.as_deref().unwrap_or(path);
     let keys: Vec<&str> = path.split('.').collect();
     if keys.iter().any(|k| k.is_empty()) {
         return Err(fail(format!("`{path}` is not a key path; write section.key, e.g. pinion.teeth")));

@@ -359,3 +359,29 @@ fn a_trains_sensor_records_its_column_through_the_chain_and_sees_the_fault() {
         fm4(&faulty)
     );
 }
+
+#[test]
+fn a_wheels_errors_go_under_its_name_as_a_pinions_do() {
+    // SPEC §5.5: `[p2.errors]` is `errors` of the [[wheel]] named p2 (and `--set p2.errors.…`).
+    let text = std::fs::read_to_string(root().join("examples/two-stage.toml")).unwrap();
+    let by_name = format!("{text}\n[p2.errors]\nrunout_um = 10.0\n");
+    let inside = text.replace("name = \"p2\"", "name = \"p2\"\nerrors = { runout_um = 10.0 }");
+    let run = |text: &str, sets: &[&str]| {
+        let (summary, columns) = simulate_train_recorded(&train(text, sets).unwrap()).unwrap();
+        (summary.meshes.0[1].1.dte_m.peak_to_peak, columns[18].clone())
+    };
+    let (p2p_named, dte_named) = run(&by_name, &[]);
+    let (p2p_inside, dte_inside) = run(&inside, &[]);
+    let (p2p_set, dte_set) = run(&text, &["p2.errors.runout_um=10.0"]);
+    let (p2p_none, _) = run(&text, &[]);
+    assert_eq!(dte_named, dte_inside, "the same case");
+    assert_eq!(dte_set, dte_inside, "--set p2.errors.… is the same key");
+    assert_eq!((p2p_named, p2p_set), (p2p_inside, p2p_inside));
+    assert!(p2p_named > p2p_none + 5e-6, "a 10 µm runout of p2 shows in s2's DTE: {p2p_none} → {p2p_named}");
+    // Both ways at once is refused, naming the table.
+    let twice = format!("{inside}\n[p2.errors]\nrunout_um = 5.0\n");
+    match train(&twice, &[]) {
+        Err(CaseError::Parse { message, .. }) => assert!(message.contains("[p2.errors]"), "{message}"),
+        other => panic!("expected a parse error, got {:?}", other.map(|_| ())),
+    }
+}
