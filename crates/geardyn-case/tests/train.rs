@@ -385,3 +385,19 @@ fn a_wheels_errors_go_under_its_name_as_a_pinions_do() {
         other => panic!("expected a parse error, got {:?}", other.map(|_| ())),
     }
 }
+
+#[test]
+fn a_pair_rule_quoted_in_a_train_error_names_the_trains_keys() {
+    let text = std::fs::read_to_string(root().join("examples/two-stage.toml")).unwrap();
+    match train(&text, &["p2.modification.tip_relief_um=8"]) {
+        Err(CaseError::Invalid(k)) => {
+            assert_eq!(k.key, "wheel.2.modification.tip_relief_length_mm");
+            assert!(
+                k.rule.contains("wheel.2.modification.tip_relief_um") && !k.rule.contains("pinion."),
+                "{}",
+                k.rule
+            );
+        }
+        other => panic!("expected a keyed error, got {:?}", other.map(|_| ())),
+    }
+}

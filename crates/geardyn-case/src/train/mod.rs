@@ -208,7 +208,30 @@ fn readdress(e: CaseError, case: &Case, m: usize, [a, b]: [usize; 2]) -> CaseErr
     if let Some(new) = new {
         key.key = new.trim_end_matches('.').to_string();
     }
+    // The pair's key names in the rule and the fix (e.g. "pinion.modification.tip_relief_um")
+    // are the train's too.
+    for (role, w) in [("pinion.", a), ("gear.", b)] {
+        let named = format!("wheel.{w}.");
+        key.rule = replace_key_prefix(&key.rule, role, &named);
+        key.fix = replace_key_prefix(&key.fix, role, &named);
+    }
     CaseError::Invalid(key)
+}
+
+/// `text` with every key path starting `from` (followed by a key's letter, so "the pinion."
+/// ending a sentence stays) starting `to` instead.
+fn replace_key_prefix(text: &str, from: &str, to: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(i) = rest.find(from) {
+        let after = &rest[i + from.len()..];
+        let is_key = after.chars().next().is_some_and(|c| c.is_ascii_lowercase() || c == '_');
+        out.push_str(&rest[..i]);
+        out.push_str(if is_key { to } else { from });
+        rest = after;
+    }
+    out.push_str(rest);
+    out
 }
 
 fn prefix_context(e: CaseError, case: &Case, m: usize) -> CaseError {
