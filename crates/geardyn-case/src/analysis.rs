@@ -97,6 +97,38 @@ pub fn default_max_revolutions() -> f64 {
 }
 
 impl AnalysisSummary {
+    /// The settings of an analysis before any sample: `section`'s signal, noise and window, at
+    /// `sample_rate` Hz, tracked on a wheel of `teeth[0]` teeth (mate `teeth[1]`) turning at
+    /// `shaft_hz`; no fault marked, no diagnostics yet, the resampling not described.
+    pub(crate) fn before_run(
+        section: &AnalysisSection,
+        sample_rate: f64,
+        teeth: [u32; 2],
+        shaft_hz: f64,
+    ) -> Self {
+        AnalysisSummary {
+            signal: section.signal.clone(),
+            sensor_noise_rms_m: section.sensor_noise_rms_m,
+            noise_seed: section.noise_seed,
+            sample_rate_hz: sample_rate,
+            teeth,
+            samples_per_revolution: mesh_locked_samples_per_rev(sample_rate, shaft_hz, teeth[0]),
+            resampling: String::new(),
+            faulty_tooth: None,
+            faulty_tooth_angle_deg: None,
+            revolutions: 0,
+            shaft_hz,
+            difference_level: None,
+            residual_level: None,
+            resampling_error: None,
+            difference_floor: None,
+            max_revolutions: section.max_revolutions,
+            first_sample: None,
+            warnings: Vec::new(),
+            wheel: None,
+        }
+    }
+
     /// The settings alone (diagnostics and warnings cleared), to repeat an analysis.
     pub fn settings_only(&self) -> AnalysisSummary {
         AnalysisSummary {
@@ -234,7 +266,6 @@ pub fn settings(section: &AnalysisSection, p: &Prepared) -> CaseResult<AnalysisS
         )
         .into());
     }
-    let noise = section.sensor_noise_rms_m;
     let kin = &p.model.mesh.kinematics;
     let shaft_hz = p.model.nominal_speed / TAU;
     let faulty_tooth = p.faulty_pinion_teeth.first().copied();
@@ -250,33 +281,21 @@ pub fn settings(section: &AnalysisSection, p: &Prepared) -> CaseResult<AnalysisS
              (its own revolutions) instead"
         ));
     }
+    let resampling = if section.signal.is_dte() {
+        "cubic Hermite of (dte, dte_rate) against (theta1, omega1)".into()
+    } else {
+        format!(
+            "cubic Hermite of ({}, its central-difference rate) against (theta1, omega1)",
+            section.signal.0
+        )
+    };
     Ok(AnalysisSummary {
         signal: checked_signal(&section.signal, p)?,
-        sensor_noise_rms_m: noise,
-        noise_seed: section.noise_seed,
-        sample_rate_hz: p.run.sample_rate,
-        teeth: kin.teeth,
-        samples_per_revolution: mesh_locked_samples_per_rev(p.run.sample_rate, shaft_hz, kin.teeth[0]),
-        resampling: if section.signal.is_dte() {
-            "cubic Hermite of (dte, dte_rate) against (theta1, omega1)".into()
-        } else {
-            format!(
-                "cubic Hermite of ({}, its central-difference rate) against (theta1, omega1)",
-                section.signal.0
-            )
-        },
+        resampling,
         faulty_tooth,
         faulty_tooth_angle_deg,
-        revolutions: 0,
-        shaft_hz,
-        difference_level: None,
-        residual_level: None,
-        resampling_error: None,
-        difference_floor: None,
-        max_revolutions: section.max_revolutions,
-        first_sample: None,
         warnings,
-        wheel: None,
+        ..AnalysisSummary::before_run(section, p.run.sample_rate, kin.teeth, shaft_hz)
     })
 }
 

@@ -16,8 +16,6 @@
 
 use std::f64::consts::TAU;
 
-use geardyn::signal::resample::mesh_locked_samples_per_rev;
-
 use super::run::train_channels;
 use super::PreparedTrain;
 use crate::analysis::RunAnalyzer;
@@ -120,24 +118,12 @@ pub fn train_analysis_settings(
     };
     let summary = AnalysisSummary {
         signal: if signal.is_sensor() { signal.clone() } else { AnalysisSignalName(column) },
-        sensor_noise_rms_m: section.sensor_noise_rms_m,
-        noise_seed: section.noise_seed,
-        sample_rate_hz: p.run.sample_rate,
-        teeth,
-        samples_per_revolution: mesh_locked_samples_per_rev(p.run.sample_rate, shaft_hz, teeth[0]),
         resampling,
         faulty_tooth,
         faulty_tooth_angle_deg,
-        revolutions: 0,
-        shaft_hz,
-        difference_level: None,
-        residual_level: None,
-        resampling_error: None,
-        difference_floor: None,
-        max_revolutions: section.max_revolutions,
-        first_sample: None,
         warnings: fault_warnings(p, &wheel, signal_mesh.unwrap_or(mesh)),
         wheel: Some(wheel),
+        ..AnalysisSummary::before_run(section, p.run.sample_rate, teeth, shaft_hz)
     };
     Ok((summary, track))
 }
