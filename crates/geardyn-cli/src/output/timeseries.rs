@@ -131,6 +131,7 @@ impl TimeseriesFiles {
     }
 
     /// Writes one row.
+    #[inline]
     pub fn write(&mut self, values: &[f64]) -> CliResult<()> {
         self.csv.write(values)?;
         if let Some(n) = self.npy.as_mut() {

@@ -96,6 +96,7 @@ fn visit_sliding_margins<H: MeshHost>(
 }
 
 /// The smallest contact margin of the meshes and the mesh that has it (the first of equals).
+#[inline]
 fn contact_margin<H: MeshHost>(h: &H, y: &[f64], mode: &H::Mode) -> (usize, f64) {
     let mut out = (0, f64::INFINITY);
     for (m, mm) in H::mesh_modes(mode).iter().enumerate() {
@@ -109,6 +110,7 @@ fn contact_margin<H: MeshHost>(h: &H, y: &[f64], mode: &H::Mode) -> (usize, f64)
 }
 
 /// The margin of `mode` at state y (see the module doc), m.
+#[inline]
 pub(crate) fn mode_margin<H: MeshHost>(h: &H, t: f64, y: &[f64], mode: &H::Mode) -> f64 {
     let mut margin = contact_margin(h, y, mode).1;
     if tracks_sliding(h, mode) {

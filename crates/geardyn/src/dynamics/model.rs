@@ -288,29 +288,35 @@ impl TorsionalModel {
         let [tb1, tb2] = s.bearing_torque;
         let [tf1, tf2] = s.pairs.friction_torque;
         let mesh_force = s.pairs.mesh_force;
-        let kin = &self.mesh.kinematics;
         if !self.profile.is_constant() {
             // An operating profile (super::profile): drive and load at time t.
-            let [tin, a1, tl] = self.profiled_torques(t, y, theta, tf1 - r1 * mesh_force - tb1);
-            (s.drive_torque, s.load_torque) = (tin, tl);
-            s.acceleration = [a1, (r2 * mesh_force + tf2 - tl - tb2) * inv_j2];
+            let pinion = tf1 - r1 * mesh_force - tb1;
+            s.load_torque = self.load_at(t).torque(y[3]);
+            let a1 = match self.drive_torque(t, y, theta, None) {
+                Some(tin) => {
+                    s.drive_torque = tin;
+                    (tin + pinion) * inv_j1
+                }
+                None => {
+                    let rate = self.profile.speed_at(t, self.nominal_speed).1;
+                    s.drive_torque = rate / inv_j1 - pinion;
+                    rate
+                }
+            };
+            s.acceleration = [a1, (r2 * mesh_force + tf2 - s.load_torque - tb2) * inv_j2];
             return;
         }
         s.load_torque = self.load.torque(y[3]);
-        let a1 = if let Some([synchronous, slope, w1, w2]) = self.coefficients.motor {
-            // The motor line of `drive::motor_torque` on the rigid-body speed, constants
-            // precomputed.
-            s.drive_torque = slope * (synchronous - (w1 * y[2] + w2 * y[3]));
-            (s.drive_torque - r1 * mesh_force + tf1 - tb1) * inv_j1
-        } else if self.drive.prescribed_speed().is_some() {
-            s.drive_torque = r1 * mesh_force - tf1 + tb1;
-            0.0
-        } else {
-            // Discontinuous parts of the drive (the pulsation) at the segment's angle.
-            let pulsation_angle =
-                if self.drive.has_pulsation() { theta + 0.5 * self.boundary_angle() } else { y[0] };
-            s.drive_torque = self.drive.torque(pulsation_angle, y[2], kin.angular_pitch, self.duty);
-            (s.drive_torque - r1 * mesh_force + tf1 - tb1) * inv_j1
+        let a1 = match self.drive_torque(t, y, theta, None) {
+            Some(tin) => {
+                s.drive_torque = tin;
+                (tin - r1 * mesh_force + tf1 - tb1) * inv_j1
+            }
+            None => {
+                // A prescribed speed: the drive supplies what holds ω̇1 = 0.
+                s.drive_torque = r1 * mesh_force - tf1 + tb1;
+                0.0
+            }
         };
         let a2 = (r2 * mesh_force + tf2 - s.load_torque - tb2) * inv_j2;
         s.acceleration = [a1, a2];

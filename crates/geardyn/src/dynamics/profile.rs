@@ -267,22 +267,33 @@ impl super::TorsionalModel {
         }
     }
 
-    /// [drive torque T_in, pinion acceleration ω̇1, load torque T_out] of the torsional model at
-    /// time t under the profile, with `pinion` = the other torques on the pinion,
-    /// −rb1 F + T_f1 − T_b1, N m.
-    #[inline]
-    pub(crate) fn profiled_torques(&self, t: f64, y: &[f64; 4], theta: f64, pinion: f64) -> [f64; 3] {
-        let [inv_j1, _] = self.coefficients.inverse_inertia;
-        let tl = self.load_at(t).torque(y[3]);
-        let angle = if self.drive.has_pulsation() { theta + 0.5 * self.boundary_angle() } else { y[0] };
-        let [_, _, w1, w2] = self.coefficients.motor.unwrap_or_default();
-        match self.profiled_drive(t, w1 * y[2] + w2 * y[3], angle) {
-            Some(tin) => [tin, (tin + pinion) * inv_j1, tl],
-            None => {
-                let rate = self.profile.speed_at(t, self.nominal_speed).1;
-                [rate / inv_j1 - pinion, rate, tl]
-            }
+    /// The drive torque T_in at time t for the speed the drive sees (`motor_speed`: a drive
+    /// line's motor; else the rigid-body speed ω_c = w1 ω1 + w2 ω2 of the rotations
+    /// `rot` = [θ1, θ2, ω1, ω2]), N m; `None` for a speed drive (its torque is a reaction). The
+    /// rectangular pulsation is read at the middle of the mesh segment of angle θ (its
+    /// discontinuities are the segment's ends), else at θ1. One function for the torsional and
+    /// the lateral-torsional model.
+    #[inline(always)]
+    pub(crate) fn drive_torque(
+        &self,
+        t: f64,
+        rot: &[f64; 4],
+        theta: f64,
+        motor_speed: Option<f64>,
+    ) -> Option<f64> {
+        let angle = || if self.drive.has_pulsation() { theta + 0.5 * self.boundary_angle() } else { rot[0] };
+        if !self.profile.is_constant() {
+            let [_, _, w1, w2] = self.coefficients.motor.unwrap_or_default();
+            return self.profiled_drive(t, motor_speed.unwrap_or_else(|| w1 * rot[2] + w2 * rot[3]), angle());
         }
+        if let Some([synchronous, slope, w1, w2]) = self.coefficients.motor {
+            // The motor line of `drive::motor_torque` on the speed it sees, constants precomputed.
+            return Some(slope * (synchronous - motor_speed.unwrap_or_else(|| w1 * rot[2] + w2 * rot[3])));
+        }
+        if self.drive.prescribed_speed().is_some() {
+            return None;
+        }
+        Some(self.drive.torque(angle(), rot[2], self.mesh.kinematics.angular_pitch, self.duty))
     }
 }
 

@@ -123,27 +123,11 @@ impl CoupledModel {
         t.element.sliding_rate(&out.pairs, j, t.mesh.kinematics.rb1, [rot[2], rot[3]], acc, [pinion, inv_j2])
     }
 
-    /// Drive torque T_in for the speed `omega` the drive sees (the rigid-body speed without a
-    /// drive line, the motor's own with one), N m; `None` for a speed drive (a reaction).
+    /// Drive torque T_in for the speed the drive sees (the rigid-body speed without a drive
+    /// line, the motor's own with one), N m; `None` for a speed drive (a reaction).
     #[inline(always)]
     fn drive_torque(&self, time: f64, y: &[f64], theta: f64, motor_speed: Option<f64>) -> Option<f64> {
-        let t = &self.torsional;
-        let rot = self.rotations(y);
-        if !t.profile.is_constant() {
-            let [_, _, w1, w2] = t.coefficients.motor.unwrap_or_default();
-            let angle = if t.drive.has_pulsation() { theta + 0.5 * t.boundary_angle() } else { rot[0] };
-            return t.profiled_drive(time, motor_speed.unwrap_or(w1 * rot[2] + w2 * rot[3]), angle);
-        }
-        if let Some([synchronous, slope, w1, w2]) = t.coefficients.motor {
-            let omega = motor_speed.unwrap_or(w1 * rot[2] + w2 * rot[3]);
-            return Some(slope * (synchronous - omega));
-        }
-        if t.drive.prescribed_speed().is_some() {
-            return None;
-        }
-        let kin = &t.mesh.kinematics;
-        let angle = if t.drive.has_pulsation() { theta + 0.5 * t.boundary_angle() } else { rot[0] };
-        Some(t.drive.torque(angle, rot[2], kin.angular_pitch, t.duty))
+        self.torsional.drive_torque(time, &self.rotations(y), theta, motor_speed)
     }
 
     /// Drive, load, shaft and bearing forces and the equations of motion (module doc of
