@@ -161,6 +161,15 @@ pub enum Error {
         rule: String,
     },
 
+    /// The harmonic-balance continuation (`response`) found no periodic solution where it looked.
+    #[error("frequency response at {speed_rpm:.2} rpm: {reason}")]
+    NoPeriodicSolution {
+        /// Pinion speed where it stopped, rpm.
+        speed_rpm: f64,
+        /// What failed and what to do.
+        reason: &'static str,
+    },
+
     /// A combination of dynamic-model options that is not supported.
     #[error("{what}: {rule}")]
     Unsupported {

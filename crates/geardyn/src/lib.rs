@@ -19,6 +19,7 @@ pub mod manufacturing;
 pub mod mesh;
 pub mod modification;
 pub mod quadrature;
+pub mod response;
 pub mod separation;
 pub mod signal;
 pub mod solver;

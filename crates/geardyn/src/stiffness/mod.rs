@@ -383,6 +383,17 @@ impl MeshStiffness {
         self.healthy_mean
     }
 
+    /// Whether every tooth pair has the healthy curve and full health (no fault on any tooth):
+    /// then k(θ1) repeats every angular pitch and the mesh period is the period of the mesh.
+    pub fn is_uniform(&self) -> bool {
+        let healthy_curve = |v: &[u16]| v.iter().all(|&c| c == 0);
+        let full_health = |h: &[f64]| h.iter().all(|&x| x == 1.0);
+        healthy_curve(&self.pinion_variant)
+            && healthy_curve(&self.gear_variant)
+            && full_health(&self.pinion_health)
+            && full_health(&self.gear_health)
+    }
+
     /// The healthy pair curve.
     pub fn healthy_curve(&self) -> &PairCurve {
         &self.curves[0]

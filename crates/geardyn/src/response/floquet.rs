@@ -1,0 +1,165 @@
+//! Floquet multipliers of a periodic solution (Nayfeh & Balachandran 1995, Applied Nonlinear
+//! Dynamics, §7.1): the eigenvalues μ of the monodromy matrix M = ∂Φ/∂u0 of the period map Φ
+//! of u = (x, x′) over one mesh period,
+//!
+//! ```text
+//!   u′ = (x′, −g(τ, x, x′)/ν² − ẽ″(τ)),   Φ(u0) = u(2π),   M_ij ≈ (Φ_i(u0 + ε e_j) − Φ_i(u0 − ε e_j)) / 2ε
+//! ```
+//!
+//! The monodromy is the central finite difference of the period map; the map is integrated by
+//! classical RK4 with its steps landing on the mesh events (k and c are smooth between them)
+//! and the contact mode frozen over a step, its changes located by bisection on the step (as
+//! the time integrator does, [`crate::solver`]), so that the map is smooth in u0. The solution
+//! is stable when every |μ| < 1 + [`STABILITY_TOLERANCE`]. The determinant is known in closed
+//! form (Liouville): det M = exp(−∫ s(x) d̃(τ)/ν dτ), a test of the monodromy.
+
+use crate::dynamics::{ContactMode, MeshMode};
+
+use super::oscillator::{MeshInterval, MeshOscillator};
+
+/// Tolerance on |μ| − 1 for a stable solution (the finite-difference monodromy is good to
+/// about 1e-7; at a turning point one multiplier passes +1).
+pub const STABILITY_TOLERANCE: f64 = 1e-5;
+
+/// RK4 steps over one mesh period at ν = 1 (more at lower ν: at least 200 per natural period).
+const STEPS_PER_PERIOD: f64 = 1024.0;
+
+/// The period map of one oscillator at frequency ratio ν.
+pub struct PeriodMap<'a> {
+    oscillator: &'a MeshOscillator<'a>,
+    intervals: Vec<MeshInterval>,
+    nu: f64,
+    step: f64,
+}
+
+/// The multipliers and what they came from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Floquet {
+    /// The multipliers μ1, μ2 as (re, im).
+    pub multipliers: [(f64, f64); 2],
+    /// The monodromy matrix, row-major.
+    pub monodromy: [[f64; 2]; 2],
+    /// |Φ(u0) − u0| / max(1, |u0|): how periodic the starting state is under the integrator.
+    pub periodicity_defect: f64,
+}
+
+impl Floquet {
+    /// max |μ|.
+    pub fn largest_modulus(&self) -> f64 {
+        self.multipliers.iter().map(|(re, im)| re.hypot(*im)).fold(0.0, f64::max)
+    }
+
+    /// All |μ| < 1 + [`STABILITY_TOLERANCE`].
+    pub fn stable(&self) -> bool {
+        self.largest_modulus() < 1.0 + STABILITY_TOLERANCE
+    }
+}
+
+impl<'a> PeriodMap<'a> {
+    /// The map at ν with the oscillator's mesh intervals.
+    pub fn new(oscillator: &'a MeshOscillator<'a>, nu: f64) -> PeriodMap<'a> {
+        let steps = STEPS_PER_PERIOD.max(200.0 / nu);
+        PeriodMap { oscillator, intervals: oscillator.intervals(), nu, step: std::f64::consts::TAU / steps }
+    }
+
+    /// u(2π) from u(0) = u0.
+    pub fn apply(&self, u0: [f64; 2]) -> [f64; 2] {
+        let mut u = u0;
+        let mut contact = self.oscillator.contact(u0[0]);
+        for interval in &self.intervals {
+            let n = ((interval.end - interval.start) / self.step).ceil().max(1.0);
+            let h = (interval.end - interval.start) / n;
+            for i in 0..n as usize {
+                let tau = interval.start + i as f64 * h;
+                (u, contact) = self.step_located(u, tau, h, contact, &interval.mode);
+            }
+        }
+        u
+    }
+
+    /// One step of size h from τ, split where the contact mode ends (located by bisection).
+    fn step_located(
+        &self,
+        u: [f64; 2],
+        tau: f64,
+        h: f64,
+        contact: ContactMode,
+        mode: &MeshMode,
+    ) -> ([f64; 2], ContactMode) {
+        let j = self.oscillator.scaled_backlash();
+        let (mut u, mut tau, mut left, mut contact) = (u, tau, h, contact);
+        for _ in 0..8 {
+            let end = self.rk4(u, tau, left, contact, mode);
+            if contact.margin(end[0], j) >= 0.0 {
+                return (end, contact);
+            }
+            let (mut lo, mut hi) = (0.0, left);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if contact.margin(self.rk4(u, tau, mid, contact, mode)[0], j) >= 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            u = self.rk4(u, tau, hi, contact, mode);
+            contact = contact.next(u[0], j);
+            tau += hi;
+            left -= hi;
+        }
+        (self.rk4(u, tau, left, contact, mode), contact)
+    }
+
+    /// Classical RK4 over h from τ with the contact mode frozen.
+    fn rk4(&self, u: [f64; 2], tau: f64, h: f64, contact: ContactMode, mode: &MeshMode) -> [f64; 2] {
+        let f = |t: f64, v: [f64; 2]| self.rate(t, v, contact, mode);
+        let k1 = f(tau, u);
+        let k2 = f(tau + 0.5 * h, [u[0] + 0.5 * h * k1[0], u[1] + 0.5 * h * k1[1]]);
+        let k3 = f(tau + 0.5 * h, [u[0] + 0.5 * h * k2[0], u[1] + 0.5 * h * k2[1]]);
+        let k4 = f(tau + h, [u[0] + h * k3[0], u[1] + h * k3[1]]);
+        let mix = |i: usize| u[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        [mix(0), mix(1)]
+    }
+
+    /// u′ = (x′, −g/ν² − ẽ″).
+    #[inline]
+    fn rate(&self, tau: f64, u: [f64; 2], contact: ContactMode, mode: &MeshMode) -> [f64; 2] {
+        let osc = self.oscillator;
+        let (k, d) = osc.coefficients(mode, tau);
+        let mesh = osc.scaled_force(k, d, contact, u[0], u[1], self.nu);
+        [u[1], -mesh / (self.nu * self.nu) - osc.error_curvature(tau)]
+    }
+
+    /// The multipliers at u0 (module doc), with perturbation ε = 1e-6 max(1, |u0|).
+    pub fn floquet(&self, u0: [f64; 2]) -> Floquet {
+        let eps = 1e-6 * u0[0].hypot(u0[1]).max(1.0);
+        let mut m = [[0.0; 2]; 2];
+        for j in 0..2 {
+            let mut plus = u0;
+            let mut minus = u0;
+            plus[j] += eps;
+            minus[j] -= eps;
+            let (a, b) = (self.apply(plus), self.apply(minus));
+            for i in 0..2 {
+                m[i][j] = (a[i] - b[i]) / (2.0 * eps);
+            }
+        }
+        let image = self.apply(u0);
+        let defect = (image[0] - u0[0]).hypot(image[1] - u0[1]) / u0[0].hypot(u0[1]).max(1.0);
+        Floquet { multipliers: eigenvalues(&m), monodromy: m, periodicity_defect: defect }
+    }
+}
+
+/// Eigenvalues of a 2 × 2 matrix: (tr ± √(tr² − 4 det))/2, as (re, im).
+pub fn eigenvalues(m: &[[f64; 2]; 2]) -> [(f64, f64); 2] {
+    let tr = m[0][0] + m[1][1];
+    let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    let disc = tr * tr - 4.0 * det;
+    if disc >= 0.0 {
+        let s = disc.sqrt();
+        [(0.5 * (tr + s), 0.0), (0.5 * (tr - s), 0.0)]
+    } else {
+        let s = (-disc).sqrt();
+        [(0.5 * tr, 0.5 * s), (0.5 * tr, -0.5 * s)]
+    }
+}

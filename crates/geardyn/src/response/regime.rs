@@ -1,0 +1,53 @@
+//! The impact regime of a periodic solution (Kahraman & Singh 1990, J. Sound Vib. 142:49, their
+//! no-impact, single-sided and double-sided impact regions), from δ over one period: the drive
+//! flanks always in contact (δ ≥ 0 throughout), contact loss without back-flank contact
+//! (min δ < 0, min δ > −j), or back-flank contact (min δ ≤ −j).
+
+/// The regime of one periodic solution.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Regime {
+    /// Drive flanks always in contact.
+    NoImpact,
+    /// The teeth separate and strike the drive flanks again; no back-flank contact.
+    SingleSided,
+    /// The back flanks touch as well.
+    DoubleSided,
+}
+
+impl Regime {
+    /// The regime of the smallest deflection min δ over a period for total backlash j (same
+    /// units): no impact for min δ ≥ 0, double-sided for j > 0 and min δ ≤ −j, else single-sided.
+    pub fn of_minimum(min_deflection: f64, backlash: f64) -> Regime {
+        if min_deflection >= 0.0 {
+            Regime::NoImpact
+        } else if backlash > 0.0 && min_deflection <= -backlash {
+            Regime::DoubleSided
+        } else {
+            Regime::SingleSided
+        }
+    }
+
+    /// The name in `geardyn response` output: `no_impact`, `single_sided`, `double_sided`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Regime::NoImpact => "no_impact",
+            Regime::SingleSided => "single_sided",
+            Regime::DoubleSided => "double_sided",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_three_regimes_follow_the_smallest_deflection() {
+        let j = 1e-4;
+        assert_eq!(Regime::of_minimum(1e-6, j), Regime::NoImpact);
+        assert_eq!(Regime::of_minimum(-1e-6, j), Regime::SingleSided);
+        assert_eq!(Regime::of_minimum(-2e-4, j), Regime::DoubleSided);
+        // Without backlash a separation is contact loss, never back-flank contact.
+        assert_eq!(Regime::of_minimum(-1.0, 0.0), Regime::SingleSided);
+    }
+}

@@ -1,0 +1,233 @@
+//! The frequency response by harmonic balance (SPEC §5.7) against what knows the answer:
+//! - the linear limit (constant stiffness, a transmission-error excitation, no contact loss):
+//!   the closed-form steady state of a damped oscillator, m_e E ω²/√((k − m_e ω²)² + (c ω)²),
+//!   and its Floquet multipliers |μ| = exp(−c T/(2 m_e)), to 1e-6;
+//! - Liouville's formula det M = exp(−∫ c/m_e dt) for the monodromy of a no-impact solution;
+//! - long time integrations of the 2-DOF model (the library's integrator, DOPRI5 at 1e-10) where
+//!   the solution is unique and stable: DTE RMS within 1 % (measured: ~1e-4);
+//! - convergence in the number of harmonics;
+//! - with backlash at light load across the primary resonance: turning points, an unstable branch
+//!   between them, Floquet multipliers through +1 at the turns, coexisting stable solutions.
+mod common;
+
+use common::*;
+use geardyn::dynamics::{ErrorHarmonic, TorsionalModel, TransmissionError};
+use geardyn::response::*;
+
+/// The seed pair with the rectangular stiffness, torque drive, backlash j, torque T, ratio ζ.
+fn rectangular_pair(backlash: f64, torque: f64, zeta: f64) -> TorsionalModel {
+    let g = geometry(backlash);
+    model(&g, rectangular_mesh(&g, 0.0), &torque_options(&g, torque, zeta))
+}
+
+/// The seed pair with constant stiffness and a transmission error E sin(z1 θ1) (mesh order).
+fn linear_pair(error: f64) -> TorsionalModel {
+    let g = geometry(0.0);
+    let mut o = torque_options(&g, 130.0, 0.05);
+    let z1 = f64::from(g.pair.pinion.teeth);
+    o.transmission_error =
+        TransmissionError { harmonics: vec![ErrorHarmonic { amplitude: error, order: z1, phase: 0.3 }] };
+    model(&g, constant_mesh(&g, K_MEAN), &o)
+}
+
+fn relative(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn the_linear_limit_is_the_damped_oscillator_in_closed_form() {
+    let error = 1e-7;
+    let m = linear_pair(error);
+    let osc = MeshOscillator::new(&m).unwrap();
+    let hb = HarmonicBalance::new(&osc, 8);
+    let (me, k, c) = (m.reduced_mass, K_MEAN, m.damping_coefficient);
+    for nu in [0.5, 0.95, 1.0, 1.3] {
+        let x = hb.solve(&hb.static_guess(), nu).unwrap();
+        let w = nu * osc.natural_frequency();
+        let amplitude = me * error * w * w / ((k - me * w * w).powi(2) + (c * w).powi(2)).sqrt();
+        let hb_amplitude = osc.length * x[1].hypot(x[2]);
+        assert!(relative(hb_amplitude, amplitude) < 1e-6, "ν {nu}: {hb_amplitude:e} vs {amplitude:e}");
+        assert!(relative(osc.length * x[0], osc.force / k) < 1e-9);
+        assert!(x[3..].iter().all(|v| v.abs() < 1e-9 * x[1].hypot(x[2])), "higher harmonics at ν {nu}");
+        // Floquet: the free oscillator decays by exp(−c T/(2 m_e)) over a period T = 2π/ω.
+        let wave = hb.waveform(&x);
+        let fl = PeriodMap::new(&osc, nu).floquet([wave.x[0], wave.dx[0]]);
+        let decay = (-c * std::f64::consts::TAU / w / (2.0 * me)).exp();
+        assert!(
+            relative(fl.largest_modulus(), decay) < 1e-6,
+            "ν {nu}: μ {} vs {decay}",
+            fl.largest_modulus()
+        );
+    }
+}
+
+#[test]
+fn the_continued_linear_response_has_the_closed_form_rms_everywhere() {
+    let error = 1e-7;
+    let m = linear_pair(error);
+    let osc = MeshOscillator::new(&m).unwrap();
+    let options = ResponseOptions {
+        start_speed: osc.pinion_speed(0.6),
+        end_speed: osc.pinion_speed(1.4),
+        points: 30,
+        harmonics: 6,
+    };
+    let r = frequency_response(&m, &options).unwrap();
+    assert_eq!(r.ends, vec![BranchEnd::Complete]);
+    assert!(r.turning_points().is_empty());
+    let (me, k, c) = (m.reduced_mass, K_MEAN, m.damping_coefficient);
+    for p in &r.points {
+        let w = p.frequency_ratio * osc.natural_frequency();
+        let a = me * error * w * w / ((k - me * w * w).powi(2) + (c * w).powi(2)).sqrt();
+        let rms = ((osc.force / k).powi(2) + 0.5 * a * a).sqrt();
+        assert!(relative(p.dte_rms, rms) < 1e-6, "ν {}: {} vs {rms}", p.frequency_ratio, p.dte_rms);
+        assert!(p.stable && p.regime == Regime::NoImpact);
+    }
+}
+
+#[test]
+fn the_monodromy_of_a_no_impact_solution_has_liouvilles_determinant() {
+    let m = rectangular_pair(0.0, 130.0, 0.08);
+    let osc = MeshOscillator::new(&m).unwrap();
+    let hb = HarmonicBalance::new(&osc, 24);
+    let nu = 1.25;
+    let x = hb.solve(&hb.static_guess(), nu).unwrap();
+    let w = hb.waveform(&x);
+    assert!(w.x.iter().all(|v| *v > 0.0), "the solution keeps contact");
+    let fl = PeriodMap::new(&osc, nu).floquet([w.x[0], w.dx[0]]);
+    let (_, damping) = osc.table(1 << 16);
+    let mean: f64 = damping.iter().sum::<f64>() / damping.len() as f64;
+    let det = (-std::f64::consts::TAU * mean / nu).exp();
+    let mm = fl.monodromy;
+    let got = mm[0][0] * mm[1][1] - mm[0][1] * mm[1][0];
+    assert!(relative(got, det) < 1e-5, "det M {got} vs {det}");
+}
+
+/// RMS of δ over the whole periods of a long run of the 2-DOF model after its transient.
+fn integrated_rms(m: &TorsionalModel, speed: f64) -> f64 {
+    let mut m = m.clone();
+    m.nominal_speed = speed;
+    let period = m.mesh.kinematics.angular_pitch / speed;
+    let decay = 1.0 / (0.08 * m.natural_frequency());
+    let settle = (80.0 * decay / period).ceil() * period;
+    let r = run(settle, 300.0 * period, 64.0 / period, dopri(1e-10, 1e-14));
+    let (samples, _) = samples(&m, &r);
+    let kept = &samples[..samples.len() - 1];
+    (kept.iter().map(|s| s.mesh.dte * s.mesh.dte).sum::<f64>() / kept.len() as f64).sqrt()
+}
+
+#[test]
+fn harmonic_balance_equals_a_long_time_integration_where_the_solution_is_unique() {
+    // ν = 1.25: no impact; ν = 1.0: contact loss every period (single-sided). Only one
+    // branch exists above the lower fold (ν ≈ 0.84), and it is stable there.
+    let m = rectangular_pair(0.0, 130.0, 0.08);
+    let osc = MeshOscillator::new(&m).unwrap();
+    let hb = HarmonicBalance::new(&osc, 48);
+    for (nu, regime) in [(1.25, Regime::NoImpact), (1.0, Regime::SingleSided)] {
+        let x = hb.solve(&hb.static_guess(), nu).unwrap();
+        let branch = continuation::BranchPoint { coefficients: x, nu, dnu_ds: 1.0, arc_length: 0.0 };
+        let p = response_point(&hb, &branch, 0);
+        assert!(p.stable && p.regime == regime, "ν {nu}: {:?} stable {}", p.regime, p.stable);
+        let timed = integrated_rms(&m, osc.pinion_speed(nu));
+        let error = relative(p.dte_rms, timed);
+        println!("ν {nu}: HB {:.6e} m, time integration {timed:.6e} m, relative {error:.2e}", p.dte_rms);
+        assert!(error < 0.01, "ν {nu}: HB {} vs {timed}", p.dte_rms);
+    }
+}
+
+#[test]
+fn the_rms_converges_as_harmonics_are_added() {
+    let m = rectangular_pair(0.0, 130.0, 0.08);
+    let osc = MeshOscillator::new(&m).unwrap();
+    let nu = 1.0;
+    let rms: Vec<f64> = [8, 16, 32, 64]
+        .iter()
+        .map(|&h| {
+            let hb = HarmonicBalance::new(&osc, h);
+            harmonic_balance::rms(&hb.solve(&hb.static_guess(), nu).unwrap())
+        })
+        .collect();
+    let changes: Vec<f64> = rms.windows(2).map(|w| (w[1] - w[0]).abs() / w[1]).collect();
+    println!("RMS/L for H = 8, 16, 32, 64: {rms:?}; relative changes {changes:?}");
+    assert!(changes.windows(2).all(|c| c[1] < c[0]), "{changes:?}");
+    assert!(changes[2] < 1e-3);
+}
+
+#[test]
+fn backlash_at_light_load_turns_the_branch_with_an_unstable_part_between_the_turns() {
+    let m = rectangular_pair(5e-6, 20.0, 0.08);
+    let osc = MeshOscillator::new(&m).unwrap();
+    let options = ResponseOptions {
+        start_speed: osc.pinion_speed(0.5),
+        end_speed: osc.pinion_speed(1.4),
+        points: 60,
+        harmonics: 16,
+    };
+    let r = frequency_response(&m, &options).unwrap();
+    assert_eq!(r.ends, vec![BranchEnd::Complete], "one curve through the range");
+    let turns = r.turning_points();
+    assert!(turns.len() >= 2, "turning points at {turns:?}");
+    // Between the first two turns the branch is unstable; a multiplier passes +1 at the first
+    // turn (a smooth fold). Near the second turn the back flanks start to touch (grazing), where
+    // a piecewise system may change stability off the fold: so most, not all, points there.
+    let between = &r.points[turns[0]..turns[1]];
+    let unstable = between.iter().filter(|p| !p.stable).count();
+    assert!(unstable as f64 >= 0.9 * between.len() as f64, "{unstable} of {} unstable", between.len());
+    assert!(between[..5].iter().all(|p| !p.stable), "unstable after the first turn");
+    assert!(r.points[turns[0] - 2].stable, "stable before the first turn");
+    let (before, after) = (&r.points[turns[0] - 2], &r.points[turns[0] + 1]);
+    assert!(before.largest_multiplier < 1.0 && after.largest_multiplier > 1.0);
+    assert!(r.points.iter().any(|p| p.regime == Regime::DoubleSided));
+    // Coexisting stable solutions: at the speed of the middle of the unstable part, the branch
+    // passes a stable solution before and after it with different RMS.
+    let mid = &between[between.len() / 2];
+    let stable_at = |p: &ResponsePoint| p.stable && (p.frequency_ratio - mid.frequency_ratio).abs() < 5e-3;
+    let rms: Vec<f64> = r.points.iter().filter(|p| stable_at(p)).map(|p| p.dte_rms).collect();
+    let spread = rms.iter().cloned().fold(0.0, f64::max) / rms.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!(spread > 1.1, "two stable solutions at ν {}: {rms:?}", mid.frequency_ratio);
+    // The unstable solution is a periodic solution of the independent integrator too (the
+    // period map's defect shrinks as harmonics are added).
+    let defect = |h: usize| {
+        let hb = HarmonicBalance::new(&osc, h);
+        let mut guess = mid.coefficients.clone();
+        guess.resize(hb.unknowns(), 0.0);
+        let x = hb.solve(&guess, mid.frequency_ratio).unwrap();
+        let w = hb.waveform(&x);
+        PeriodMap::new(&osc, mid.frequency_ratio).floquet([w.x[0], w.dx[0]]).periodicity_defect
+    };
+    let defects = [defect(16), defect(32), defect(64)];
+    println!(
+        "periodicity defect of the unstable solution at ν {}, H = 16, 32, 64: {defects:?}",
+        mid.frequency_ratio
+    );
+    // Measured: 2.1e-2, 1.0e-2, 5.3e-3 (first order in 1/H: the impacts).
+    assert!(
+        defects[1] < 0.6 * defects[0] && defects[2] < 0.6 * defects[1] && defects[2] < 1e-2,
+        "{defects:?}"
+    );
+}
+
+#[test]
+fn options_out_of_range_are_errors() {
+    let m = rectangular_pair(0.0, 130.0, 0.08);
+    let base = ResponseOptions { start_speed: 100.0, end_speed: 200.0, points: 10, harmonics: 8 };
+    for bad in [
+        ResponseOptions { harmonics: 3, ..base },
+        ResponseOptions { points: 1, ..base },
+        ResponseOptions { end_speed: 50.0, ..base },
+        ResponseOptions { start_speed: f64::NAN, ..base },
+    ] {
+        assert!(frequency_response(&m, &bad).is_err(), "{bad:?}");
+    }
+    let g = geometry(0.0);
+    let motor = model(
+        &g,
+        rectangular_mesh(&g, 0.0),
+        &geardyn::dynamics::DynamicsOptions::motor(SPEED, 130.0, g.gear_ratio),
+    );
+    let e = frequency_response(&motor, &base).unwrap_err().to_string();
+    assert!(e.contains("operating.drive = \"torque\""), "{e}");
+    let cracked = model(&g, rectangular_mesh(&g, 0.3), &torque_options(&g, 130.0, 0.08));
+    let e = frequency_response(&cracked, &base).unwrap_err().to_string();
+    assert!(e.contains("[[fault]]"), "{e}");
+}
