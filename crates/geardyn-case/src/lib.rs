@@ -47,6 +47,7 @@ pub mod modification;
 pub mod pair_rules;
 pub mod pipeline;
 pub mod plausibility;
+pub mod response;
 pub mod run;
 pub mod schema;
 pub mod sensor;

@@ -59,6 +59,26 @@ enum Command {
         #[arg(long, value_name = "FILE.png|FILE.svg")]
         plot: Option<PathBuf>,
     },
+    /// Nonlinear frequency response of the torsional pair (SPEC §5.7): periodic solutions by
+    /// harmonic balance, continued in speed through turning points, with Floquet stability and
+    /// the impact regime (no impact, single-sided, double-sided).
+    Response {
+        #[command(flatten)]
+        case: CaseArgs,
+        /// Pinion speeds FROM:TO:POINTS in rpm; the continuation's largest step is the step of
+        /// POINTS speeds (shorter near resonances and turning points).
+        #[arg(long, value_name = "A:B:N")]
+        speeds: String,
+        /// Harmonics of the mesh frequency in the harmonic balance (4 … 256).
+        #[arg(long, value_name = "H", default_value_t = geardyn_case::response::DEFAULT_HARMONICS)]
+        harmonics: usize,
+        /// Print JSON (`results[]` with speed_rpm, mesh_frequency_hz, dte_rms_m, …) instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Plot DTE RMS against speed: stable solid, unstable dashed, regimes marked (PNG or SVG).
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        plot: Option<PathBuf>,
+    },
     /// Mesh stiffness over a pinion revolution: statistics, ISO 6336 and Hertz references,
     /// CSV, plot, crack table.
     Stiffness {
@@ -252,6 +272,11 @@ fn run(cli: Cli) -> CliResult<()> {
         Command::Modes { case, json, angle_deg, plot } => {
             commands::modes::run(&case.case, &case.set, json, angle_deg, plot.as_deref())
         }
+        Command::Response { case, speeds, harmonics, json, plot } => commands::response::run(
+            &case.case,
+            &case.set,
+            &commands::response::ResponseArgs { speeds: &speeds, harmonics, json, plot: plot.as_deref() },
+        ),
         Command::Ste { case, torque_nm, json, plot, out } => commands::ste::run(
             &case.case,
             &case.set,

@@ -14,4 +14,5 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("tip-relief.toml", include_str!("../../../../examples/tip-relief.toml")),
     ("wear.toml", include_str!("../../../../examples/wear.toml")),
     ("two-stage.toml", include_str!("../../../../examples/two-stage.toml")),
+    ("frequency-response.toml", include_str!("../../../../examples/frequency-response.toml")),
 ];

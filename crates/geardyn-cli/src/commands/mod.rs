@@ -7,6 +7,7 @@ pub mod examples;
 pub mod friction;
 pub mod geometry;
 pub mod modes;
+pub mod response;
 pub mod shell;
 pub mod simulate;
 pub mod ste;

@@ -13,6 +13,7 @@ use plotters::prelude::*;
 
 use crate::error::{CliError, CliResult};
 pub mod compare;
+pub mod frequency_response;
 pub mod response;
 pub mod signal;
 pub mod sweep;
@@ -124,17 +125,34 @@ fn register_font() {
     });
 }
 
+/// Something drawn on a drawing area of any backend (a [`Figure`], or a figure of its own).
+pub trait Drawing {
+    /// Draws on `root`.
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String>;
+}
+
+impl Drawing for Figure {
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        draw(root, self)
+    }
+}
+
 /// Writes the figure to `path`; `.png` or `.svg` decides the format.
 pub fn save(figure: &Figure, path: &Path) -> CliResult<()> {
-    register_font();
     let size = figure.size.unwrap_or((1200, 60 + 420 * figure.panels.len().max(1) as u32));
+    save_drawing(figure, size, path)
+}
+
+/// Writes a drawing of `size` pixels to `path` (atomically); `.png` or `.svg` decides the format.
+pub fn save_drawing(drawing: &impl Drawing, size: (u32, u32), path: &Path) -> CliResult<()> {
+    register_font();
     let fail = |e: String| CliError::usage(format!("cannot draw the plot `{}`: {e}", path.display()));
     match path.extension().and_then(|e| e.to_str()) {
         Some("svg") => {
             let mut text = String::new();
             {
                 let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
-                draw(&root, figure).map_err(fail)?;
+                drawing.draw_on(&root).map_err(fail)?;
                 root.present().map_err(|e| fail(e.to_string()))?;
             }
             write_atomic(path, text.as_bytes())
@@ -145,7 +163,7 @@ pub fn save(figure: &Figure, path: &Path) -> CliResult<()> {
             let temp = AtomicFile::create_with_suffix(path, ".png")?;
             {
                 let root = BitMapBackend::new(temp.temp_path(), size).into_drawing_area();
-                draw(&root, figure).map_err(fail)?;
+                drawing.draw_on(&root).map_err(fail)?;
                 root.present().map_err(|e| fail(e.to_string()))?;
             }
             temp.commit()

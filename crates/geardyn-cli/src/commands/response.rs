@@ -1,0 +1,75 @@
+//! `geardyn response CASE --speeds A:B:N [--harmonics H] [--json] [--plot F.png]` (SPEC §5.7):
+//! the nonlinear frequency response of a pair by harmonic balance, continued in speed through
+//! its turning points, with the Floquet stability and impact regime of every solution.
+
+use std::path::Path;
+
+use geardyn_case::response::{parse_speeds, response_report, ResponseReport};
+
+use crate::error::CliResult;
+use crate::output::print_stdout;
+use crate::plot::frequency_response::save_response;
+
+/// The arguments of `geardyn response`.
+#[derive(Debug)]
+pub struct ResponseArgs<'a> {
+    /// `--speeds A:B:N` as typed.
+    pub speeds: &'a str,
+    /// `--harmonics H`.
+    pub harmonics: usize,
+    /// `--json`.
+    pub json: bool,
+    /// `--plot FILE`.
+    pub plot: Option<&'a Path>,
+}
+
+/// Prints the response as a table or JSON and draws it when asked.
+pub fn run(path: &Path, overrides: &[String], args: &ResponseArgs) -> CliResult<()> {
+    let speeds = parse_speeds(args.speeds)?;
+    let loaded = geardyn_case::load::load_case(path, overrides)?;
+    let report = response_report(&loaded, speeds, args.harmonics)?;
+    if args.json {
+        let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");
+        print_stdout(&format!("{text}\n"));
+    } else {
+        print_stdout(&format!("geardyn response — {}\n\n{}", path.display(), table(&report)));
+    }
+    if let Some(p) = args.plot {
+        save_response(&report, &format!("Frequency response — {}", path.display()), p)?;
+    }
+    Ok(())
+}
+
+/// The header, the branches and one line per solution.
+fn table(r: &ResponseReport) -> String {
+    let mut out = format!(
+        "natural frequency {:.1} Hz (mesh frequency = z1 n1, z1 = {}), static deflection {:.3} µm, \
+         backlash {:.3} µm; {} harmonics, {} samples per period\nbranches: {}; {} turning point(s)\n\n",
+        r.natural_frequency_hz,
+        r.pinion_teeth,
+        r.static_deflection_m * 1e6,
+        r.backlash_m * 1e6,
+        r.harmonics,
+        r.samples_per_period,
+        r.branches.join(", "),
+        r.turning_points.len(),
+    );
+    out.push_str(&format!(
+        "{:>6} {:>11} {:>10} {:>11} {:>11} {:>8} {:>7}  {}\n",
+        "branch", "speed (rpm)", "f_m (Hz)", "RMS (µm)", "p-p (µm)", "|μ|max", "stable", "regime"
+    ));
+    for row in &r.results {
+        out.push_str(&format!(
+            "{:>6} {:>11.1} {:>10.1} {:>11.5} {:>11.5} {:>8.4} {:>7}  {}\n",
+            row.branch,
+            row.speed_rpm,
+            row.mesh_frequency_hz,
+            row.dte_rms_m * 1e6,
+            row.dte_peak_to_peak_m * 1e6,
+            row.floquet_max,
+            if row.stable { "yes" } else { "no" },
+            row.regime
+        ));
+    }
+    out
+}

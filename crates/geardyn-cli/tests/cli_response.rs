@@ -1,0 +1,146 @@
+//! `geardyn response` end to end (SPEC §5.7): the `results[]` keys, branches in arc-length order,
+//! the example's turning points, unstable branch and three regimes, the plot; the harmonic
+//! balance against the `simulate` pipeline's `summary.json` `dte_m.rms` (a long DOPRI5 run, its
+//! transient discarded by `settle_revolutions`) where the solution is unique and stable, within
+//! 1 % (measured: ~6e-5); and bad input named (flag or key, value, rule, what to do).
+
+mod common;
+
+use common::*;
+use serde_json::Value;
+
+const CASE: &str = "examples/frequency-response.toml";
+
+fn response_json(args: &[&str]) -> Value {
+    let mut all = vec!["response", CASE, "--json"];
+    all.extend_from_slice(args);
+    serde_json::from_str(&ok(&all)).unwrap()
+}
+
+#[test]
+fn the_example_has_turning_points_an_unstable_branch_and_all_three_regimes() {
+    let v = response_json(&["--speeds", "10000:28000:40"]);
+    let rows = v["results"].as_array().unwrap();
+    for key in
+        ["speed_rpm", "mesh_frequency_hz", "dte_rms_m", "dte_peak_to_peak_m", "stable", "regime", "branch"]
+    {
+        assert!(rows.iter().all(|r| r.get(key).is_some()), "results[] has {key}");
+    }
+    // Branches in order, each in arc-length order; mesh frequency z1 n1.
+    for w in rows.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        let same = a["branch"] == b["branch"];
+        assert!(!same || a["arc_length"].as_f64() < b["arc_length"].as_f64());
+        assert!(a["branch"].as_u64() <= b["branch"].as_u64());
+    }
+    for r in rows {
+        let f = r["speed_rpm"].as_f64().unwrap() / 60.0 * 19.0;
+        assert!((r["mesh_frequency_hz"].as_f64().unwrap() - f).abs() < 1e-9 * f);
+    }
+    assert!(v["turning_points"].as_array().unwrap().len() >= 2);
+    assert!(rows.iter().any(|r| r["stable"] == false));
+    for regime in ["no_impact", "single_sided", "double_sided"] {
+        assert!(rows.iter().any(|r| r["regime"] == regime), "{regime}");
+    }
+    // Coexisting stable solutions at 13 000 rpm (the lower no-impact and the upper impacting one).
+    let near: Vec<f64> = rows
+        .iter()
+        .filter(|r| r["stable"] == true && (r["speed_rpm"].as_f64().unwrap() - 13000.0).abs() < 300.0)
+        .map(|r| r["dte_rms_m"].as_f64().unwrap())
+        .collect();
+    let (lo, hi) = near.iter().fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
+    assert!(hi > 1.5 * lo, "two stable levels near 13 000 rpm: {near:?}");
+}
+
+#[test]
+fn harmonic_balance_equals_the_simulate_pipeline_where_the_solution_is_unique() {
+    // 1 200 rpm (the case's speed, far below resonance) and 24 000 rpm (above it): one stable
+    // branch each, no impact.
+    for (rpm, harmonics) in [(1200.0, "64"), (24000.0, "32")] {
+        let speeds = format!("{rpm}:{}:2", rpm + 100.0);
+        let v = response_json(&["--speeds", &speeds, "--harmonics", harmonics]);
+        let first = &v["results"][0];
+        assert_eq!(first["speed_rpm"].as_f64().unwrap().round(), rpm);
+        assert_eq!(first["stable"], true);
+        let hb = first["dte_rms_m"].as_f64().unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let set_speed = format!("operating.speed_rpm={rpm}");
+        ok(&[
+            "simulate",
+            CASE,
+            "--set",
+            &set_speed,
+            "--set",
+            "simulation.sample_rate_hz=2e6",
+            "--set",
+            "simulation.revolutions=20",
+            "--set",
+            "simulation.settle_revolutions=10",
+            "--out",
+            dir.path().to_str().unwrap(),
+        ]);
+        let summary: Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
+        let timed = summary["dte_m"]["rms"].as_f64().unwrap();
+        let error = (hb - timed).abs() / timed;
+        assert!(error < 0.01, "{rpm} rpm: HB {hb:e} vs simulate {timed:e} ({error:.2e})");
+    }
+}
+
+#[test]
+fn the_table_and_the_plot() {
+    let out = ok(&["response", CASE, "--speeds", "20000:26000:8"]);
+    assert!(out.contains("speed (rpm)") && out.contains("no_impact"), "{out}");
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("response.png");
+    ok(&["response", CASE, "--speeds", "10000:28000:20", "--plot", png.to_str().unwrap()]);
+    assert!(std::fs::metadata(&png).unwrap().len() > 5000);
+}
+
+#[test]
+fn bad_input_names_the_flag_or_key_and_says_what_to_do() {
+    let speeds = ["--speeds", "10000:28000:20"];
+    let run = |case: &str, extra: &[&str]| {
+        let mut args = vec!["response", case];
+        args.extend_from_slice(extra);
+        fails(&args)
+    };
+    let e = run(CASE, &["--speeds", "10000-28000"]);
+    assert!(e.contains("--speeds") && e.contains("FROM:TO:POINTS"), "{e}");
+    let e = run(CASE, &["--speeds", "28000:10000:5"]);
+    assert!(e.contains("TO must be above FROM"), "{e}");
+    let e = run(CASE, &["--speeds", "10000:28000:20", "--harmonics", "2"]);
+    assert!(e.contains("--harmonics") && e.contains("contact events"), "{e}");
+    let e = run("examples/paper.toml", &speeds);
+    assert!(e.contains("operating.drive") && e.contains("motor") && e.contains("\"torque\""), "{e}");
+    let e = run("examples/run-up.toml", &speeds);
+    assert!(e.contains("operating.speed_profile") && e.contains("no periodic steady state"), "{e}");
+    let e = run("examples/two-stage.toml", &speeds);
+    assert!(e.contains("gear trains") && e.contains("not supported yet"), "{e}");
+    // A faulty tooth: the example with a stiffness reduction on pinion tooth 0.
+    let faulty = std::fs::read_to_string(root().join(CASE)).unwrap()
+        + "\n[[fault]]\nkind = \"stiffness_reduction\"\nwheel = \"pinion\"\ntooth = 0\nfraction = 0.1\n";
+    let (_dir, path) = temp_case(&faulty);
+    let e = run(path.to_str().unwrap(), &speeds);
+    assert!(e.contains("[[fault]]") && e.contains("periodic over revolutions"), "{e}");
+    // The lateral-torsional example with a torque drive.
+    let lateral = std::fs::read_to_string(root().join("examples/lateral-torsional.toml"))
+        .unwrap()
+        .replace("drive = \"motor\"", "drive = \"torque\"")
+        .replace("motor_slip = 0.02", "");
+    let (_dir, path) = temp_case(&lateral);
+    let e = run(path.to_str().unwrap(), &speeds);
+    assert!(e.contains("model.kind") && e.contains("torsional"), "{e}");
+    let e = run(
+        CASE,
+        &[
+            "--speeds",
+            "10000:28000:20",
+            "--set",
+            "friction.model=coulomb",
+            "--set",
+            "friction.coefficient=0.05",
+        ],
+    );
+    assert!(e.contains("friction"), "{e}");
+}
