@@ -7,7 +7,9 @@
 //!   the solution is unique and stable: DTE RMS within 1 % (measured: ~1e-4);
 //! - convergence in the number of harmonics;
 //! - with backlash at light load across the primary resonance: turning points, an unstable branch
-//!   between them, Floquet multipliers through +1 at the turns, coexisting stable solutions.
+//!   between them, Floquet multipliers through +1 at the turns, coexisting stable solutions; and
+//!   time integrations started on each of three coexisting solutions: the two stable ones hold
+//!   (RMS within 1 %, measured 1e-3 and 6e-6), the unstable one is left for a stable one.
 mod common;
 
 use common::*;
@@ -230,4 +232,86 @@ fn options_out_of_range_are_errors() {
     let cracked = model(&g, rectangular_mesh(&g, 0.3), &torque_options(&g, 130.0, 0.08));
     let e = frequency_response(&cracked, &base).unwrap_err().to_string();
     assert!(e.contains("[[fault]]"), "{e}");
+}
+
+/// The 2-DOF state at θ1 = 0 of a periodic solution (δ, δ̇) at pinion speed Ω, with the
+/// rigid-body momentum of the nominal speeds (so the mean speed stays Ω).
+fn state_of(m: &TorsionalModel, speed: f64, delta: f64, rate: f64) -> [f64; 4] {
+    let ([r1, r2], [j1, j2]) = (m.base_radius, m.inertia);
+    let a = rate / (r1 + j1 * r2 * r2 / (j2 * r1));
+    let b = -j1 * a * r2 / (j2 * r1);
+    [0.0, -delta / r2, speed + a, speed * r1 / r2 + b]
+}
+
+/// RMS of δ over the last 100 of 400 mesh periods of the 2-DOF model started from y0.
+fn rms_from(m: &TorsionalModel, speed: f64, y0: [f64; 4]) -> f64 {
+    let mut m = m.clone();
+    m.nominal_speed = speed;
+    let period = m.mesh.kinematics.angular_pitch / speed;
+    let grid = geardyn::solver::OutputGrid { start: 300.0 * period, interval: period / 64.0, count: 6400 };
+    let mut sum = 0.0;
+    geardyn::solver::integrate(&m, 0.0, y0, &grid, &dopri(1e-10, 1e-14), |_, y, _| {
+        let d = m.dte(y).0;
+        sum += d * d;
+    })
+    .unwrap();
+    (sum / 6400.0).sqrt()
+}
+
+#[test]
+fn time_integration_lands_on_the_stable_coexisting_solutions_and_leaves_the_unstable_one() {
+    // The example case (10 µm backlash, 20 N m) at ν = 0.665 (13 000 rpm): a stable solution
+    // without impacts, a stable one with single-sided impacts and an unstable one between them.
+    let m = rectangular_pair(10e-6, 20.0, 0.08);
+    let osc = MeshOscillator::new(&m).unwrap();
+    let options = ResponseOptions {
+        start_speed: osc.pinion_speed(0.5),
+        end_speed: osc.pinion_speed(1.4),
+        points: 60,
+        harmonics: 16,
+    };
+    let r = frequency_response(&m, &options).unwrap();
+    let nu = 0.665;
+    let hb = HarmonicBalance::new(&osc, 32);
+    let mut found: Vec<(f64, bool, Vec<f64>)> = Vec::new();
+    for w in r.points.windows(2) {
+        let crosses =
+            w[0].branch == w[1].branch && (w[0].frequency_ratio - nu) * (w[1].frequency_ratio - nu) <= 0.0;
+        if !crosses {
+            continue;
+        }
+        let mut guess = w[0].coefficients.clone();
+        guess.resize(hb.unknowns(), 0.0);
+        let x = hb.solve(&guess, nu).unwrap();
+        let p = response_point(
+            &hb,
+            &continuation::BranchPoint { coefficients: x.clone(), nu, dnu_ds: 0.0, arc_length: 0.0 },
+            0,
+        );
+        if !found.iter().any(|f| relative(f.0, p.dte_rms) < 1e-6) {
+            found.push((p.dte_rms, p.stable, x));
+        }
+    }
+    assert_eq!(
+        found.len(),
+        3,
+        "three solutions at ν {nu}: {:?}",
+        found.iter().map(|f| (f.0, f.1)).collect::<Vec<_>>()
+    );
+    assert_eq!(found.iter().filter(|f| f.1).count(), 2, "two of them stable");
+    let speed = osc.pinion_speed(nu);
+    let omega = nu * osc.natural_frequency();
+    for (rms, stable, x) in &found {
+        let w = hb.waveform(x);
+        let y0 = state_of(&m, speed, osc.length * w.x[0], osc.length * omega * w.dx[0]);
+        let timed = rms_from(&m, speed, y0);
+        println!("ν {nu}: HB RMS {rms:.5e} m (stable {stable}), time integration from it {timed:.5e} m");
+        if *stable {
+            assert!(relative(timed, *rms) < 0.01, "a stable solution holds: {timed} vs {rms}");
+        } else {
+            assert!(relative(timed, *rms) > 0.05, "an unstable solution is left: {timed} vs {rms}");
+            let lands = found.iter().filter(|f| f.1).any(|f| relative(timed, f.0) < 0.01);
+            assert!(lands, "and the run lands on a stable one: {timed}");
+        }
+    }
 }
