@@ -23,6 +23,10 @@
 //! 50 N m/rb_p1 = 1418.9 N and 100 N m/rb_p2 = 2660.4 N); blessing them rewrote every other
 //! golden file byte for byte (the solver's new landing interface changed no pair number).
 //!
+//! `frequency-response.*` (issue 29) were added with the example, written by the unchanged
+//! commands (no other file blessed); its `simulate` DTE RMS at 1 200 rpm, 1.35750e-6 m, equals the
+//! harmonic balance's 1.35742e-6 m to 6e-5 (`cli_response.rs` checks that comparison).
+//!
 //! Regenerate (only when an issue changes the physics on purpose, and say so in the commit):
 //!
 //! ```sh
