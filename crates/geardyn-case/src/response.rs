@@ -5,7 +5,8 @@
 use std::f64::consts::PI;
 
 use geardyn::response::{
-    frequency_response, BranchEnd, FrequencyResponse, ResponseOptions, MAX_HARMONICS, MIN_HARMONICS,
+    frequency_response, BranchEnd, FrequencyResponse, MeshOscillator, ResponseOptions, MAX_HARMONICS,
+    MIN_HARMONICS,
 };
 use serde::Serialize;
 
@@ -153,9 +154,37 @@ pub fn response_report(
         points: speeds.points,
         harmonics,
     };
+    check_harmonics_reach_resonance(&p.model, options.start_speed, harmonics)?;
     let r = frequency_response(&p.model, &options).map_err(CaseError::model("geardyn response"))?;
     let static_deflection = p.model.static_mesh_force() / p.model.mesh.healthy_mean();
     Ok(report(&r, p.geometry.pair.pinion.teeth, static_deflection, p.model.backlash, harmonics))
+}
+
+/// The harmonics must reach past the mesh's natural frequency at the first speed (H ν ≥ 1.5,
+/// ν = mesh frequency / natural frequency): below it, the ringing after each contact event and
+/// stiffness step has no harmonic to live in.
+fn check_harmonics_reach_resonance(
+    model: &geardyn::dynamics::TorsionalModel,
+    speed: f64,
+    harmonics: usize,
+) -> CaseResult<()> {
+    let osc = MeshOscillator::new(model).map_err(CaseError::model("geardyn response"))?;
+    let nu = osc.frequency_ratio(speed);
+    let needed = (1.5 / nu).ceil() as usize;
+    if harmonics >= needed {
+        return Ok(());
+    }
+    Err(invalid(
+        "--harmonics",
+        harmonics,
+        &format!(
+            "too few for the contact events: at the first speed the mesh frequency is {nu:.3} of the natural \
+             frequency, so {harmonics} harmonics reach only {:.2} of it (at least 1.5 is needed)",
+            harmonics as f64 * nu
+        ),
+        &format!("use --harmonics {needed} or more, or start --speeds higher"),
+    )
+    .into())
 }
 
 /// A case with a periodic steady state at the mesh period: a pair (not a train), a constant

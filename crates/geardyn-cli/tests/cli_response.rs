@@ -111,6 +111,8 @@ fn bad_input_names_the_flag_or_key_and_says_what_to_do() {
     assert!(e.contains("TO must be above FROM"), "{e}");
     let e = run(CASE, &["--speeds", "10000:28000:20", "--harmonics", "2"]);
     assert!(e.contains("--harmonics") && e.contains("contact events"), "{e}");
+    let e = run(CASE, &["--speeds", "1200:1300:5"]);
+    assert!(e.contains("--harmonics = 16") && e.contains("use --harmonics 25"), "{e}");
     let e = run("examples/paper.toml", &speeds);
     assert!(e.contains("operating.drive") && e.contains("motor") && e.contains("\"torque\""), "{e}");
     let e = run("examples/run-up.toml", &speeds);

@@ -27,6 +27,7 @@ fn _geardyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pipeline::stiffness, m)?)?;
     m.add_function(wrap_pyfunction!(pipeline::friction, m)?)?;
     m.add_function(wrap_pyfunction!(pipeline::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(pipeline::response, m)?)?;
     m.add_function(wrap_pyfunction!(pipeline::_sweep_plan, m)?)?;
     m.add_function(wrap_pyfunction!(pipeline::_sweep_columns, m)?)?;
     m.add_function(wrap_pyfunction!(pipeline::_sweep_case, m)?)?;

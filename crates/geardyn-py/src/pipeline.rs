@@ -109,6 +109,25 @@ pub fn friction<'py>(py: Python<'py>, case: &PyCase) -> PyResult<Bound<'py, PyAn
     report_to_py(py, &report)
 }
 
+/// The nonlinear frequency response over `speeds` (`"FROM:TO:POINTS"` in rpm, as the CLI's
+/// `--speeds`) with `harmonics` harmonics, as `geardyn response --json`: `results` (speed_rpm,
+/// mesh_frequency_hz, dte_rms_m, dte_peak_to_peak_m, stable, regime, branch, …), the turning
+/// points and how each branch ended. The GIL is released while it computes.
+#[pyfunction]
+#[pyo3(signature = (case, speeds, harmonics=geardyn_case::response::DEFAULT_HARMONICS))]
+pub fn response<'py>(
+    py: Python<'py>,
+    case: &PyCase,
+    speeds: &str,
+    harmonics: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    let range = geardyn_case::response::parse_speeds(speeds).or_raise(py)?;
+    let loaded = &case.loaded;
+    let report =
+        py.detach(|| geardyn_case::response::response_report(loaded, range, harmonics)).or_raise(py)?;
+    report_to_py(py, &report)
+}
+
 /// Simulates the case (as `geardyn simulate`) and returns the run: every channel in memory as
 /// float64 arrays, the summary as summary.json. The GIL is released while it integrates.
 #[pyfunction]

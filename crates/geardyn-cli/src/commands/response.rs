@@ -28,6 +28,7 @@ pub fn run(path: &Path, overrides: &[String], args: &ResponseArgs) -> CliResult<
     let speeds = parse_speeds(args.speeds)?;
     let loaded = geardyn_case::load::load_case(path, overrides)?;
     let report = response_report(&loaded, speeds, args.harmonics)?;
+    warn_of_unfinished_branches(&report);
     if args.json {
         let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");
         print_stdout(&format!("{text}\n"));
@@ -72,4 +73,18 @@ fn table(r: &ResponseReport) -> String {
         ));
     }
     out
+}
+
+/// A branch that stalled or hit the point limit leaves part of the range without solutions:
+/// say so on stderr (the rows found are still printed).
+fn warn_of_unfinished_branches(r: &ResponseReport) {
+    for (i, end) in r.branches.iter().enumerate() {
+        if matches!(*end, "stalled" | "too_many_points") {
+            let last = r.results.iter().rfind(|row| row.branch == i).map_or(f64::NAN, |row| row.speed_rpm);
+            eprintln!(
+                "warning: branch {i} ended ({end}) at {last:.1} rpm before the end of the range; \
+                 raise --harmonics or the number of --speeds points to follow it further"
+            );
+        }
+    }
 }

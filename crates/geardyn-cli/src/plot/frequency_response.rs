@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use geardyn_case::response::{ResponseReport, ResponseRow};
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -100,29 +101,7 @@ impl Drawing for ResponsePlot<'_> {
                 chart.draw_series(DashedLineSeries::new(s.points, 7, 6, style)).map_err(err)?;
             }
         }
-        // Legend entries: the line styles in black, the regimes present in their colours.
-        let nowhere = || std::iter::empty::<PathElement<(f64, f64)>>();
-        let black = BLACK.stroke_width(2);
-        chart
-            .draw_series(nowhere())
-            .map_err(err)?
-            .label("stable (solid)")
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], black));
-        chart.draw_series(nowhere()).map_err(err)?.label("unstable (dashed)").legend(move |(x, y)| {
-            EmptyElement::at((x, y))
-                + PathElement::new(vec![(0, 0), (7, 0)], black)
-                + PathElement::new(vec![(13, 0), (20, 0)], black)
-        });
-        for (name, label, _) in REGIMES {
-            if rows.iter().any(|r| r.regime == name) {
-                let style = regime_color(name).stroke_width(3);
-                chart
-                    .draw_series(nowhere())
-                    .map_err(err)?
-                    .label(label)
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
-            }
-        }
+        legend_entries(&mut chart, rows).map_err(err)?;
         let turns = self
             .report
             .turning_points
@@ -141,4 +120,32 @@ impl Drawing for ResponsePlot<'_> {
             .draw()
             .map_err(err)
     }
+}
+
+/// Legend entries without data: the line styles in black, the regimes present in their colours.
+fn legend_entries<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    rows: &[ResponseRow],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let nowhere = || std::iter::empty::<PathElement<(f64, f64)>>();
+    let black = BLACK.stroke_width(2);
+    chart
+        .draw_series(nowhere())?
+        .label("stable (solid)")
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], black));
+    chart.draw_series(nowhere())?.label("unstable (dashed)").legend(move |(x, y)| {
+        EmptyElement::at((x, y))
+            + PathElement::new(vec![(0, 0), (7, 0)], black)
+            + PathElement::new(vec![(13, 0), (20, 0)], black)
+    });
+    for (name, label, _) in REGIMES {
+        if rows.iter().any(|r| r.regime == name) {
+            let style = regime_color(name).stroke_width(3);
+            chart
+                .draw_series(nowhere())?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+        }
+    }
+    Ok(())
 }

@@ -10,6 +10,7 @@ the same numbers as the ``geardyn`` command line, with runs as numpy arrays::
     run.summary["dynamic_factor"]          # the summary.json of the CLI, as a dict
     gd.sweep(case, vary={"fault.0.fraction": [0.1, 0.2]}, executor=client.get_executor())
     gd.dataset("examples/dataset.toml")    # a labelled data set as a pyarrow Table
+    gd.response(case, "10000:28000:60")    # frequency response (harmonic balance), a dict
 
 Units: the case keys carry their engineering unit in the name (``module_mm``, ``speed_rpm``);
 every result is SI, its unit in its name (``dte_m``, ``mesh_force_n``, ``t_s``).
@@ -22,6 +23,7 @@ from geardyn._geardyn import (
     __version__,
     friction,
     geometry,
+    response,
     simulate,
     stiffness,
 )
@@ -36,6 +38,7 @@ __all__ = [
     "dataset",
     "friction",
     "geometry",
+    "response",
     "simulate",
     "stiffness",
     "sweep",

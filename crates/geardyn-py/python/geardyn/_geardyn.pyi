@@ -3,7 +3,7 @@
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from geardyn import Case as Case, Run as Run, friction as friction, geometry as geometry
-from geardyn import simulate as simulate, stiffness as stiffness
+from geardyn import response as response, simulate as simulate, stiffness as stiffness
 
 __version__: str
 SWEEP_COLUMNS: List[str]

@@ -20,8 +20,6 @@ use nalgebra::{DMatrix, DVector};
 use realfft::num_complex::Complex;
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
 
-use crate::dynamics::ContactMode;
-
 use super::oscillator::MeshOscillator;
 
 /// The fewest harmonics accepted: a mesh with contact loss needs more than a few to place its
@@ -43,14 +41,12 @@ pub struct HarmonicBalance<'a> {
     inverse: Arc<dyn ComplexToReal<f64>>,
 }
 
-/// x(τ) and x′(τ) on the samples, and the contact modes there.
+/// x(τ) and x′(τ) on the samples.
 pub struct Waveform {
     /// x at τ_n.
     pub x: Vec<f64>,
     /// x′ = dx/dτ at τ_n.
     pub dx: Vec<f64>,
-    /// Contact mode at τ_n.
-    pub contact: Vec<ContactMode>,
 }
 
 impl<'a> HarmonicBalance<'a> {
@@ -117,12 +113,9 @@ impl<'a> HarmonicBalance<'a> {
         d
     }
 
-    /// x, x′ and the contact modes on the samples.
+    /// x and x′ on the samples.
     pub fn waveform(&self, c: &[f64]) -> Waveform {
-        let x = self.synthesise(c);
-        let dx = self.synthesise(&self.derivative(c));
-        let contact = x.iter().map(|&v| self.oscillator.contact(v)).collect();
-        Waveform { x, dx, contact }
+        Waveform { x: self.synthesise(c), dx: self.synthesise(&self.derivative(c)) }
     }
 
     /// The cell-mean mesh force ḡ_n and its derivatives ([`MeshOscillator::cell_force`]) on

@@ -23,6 +23,10 @@ use crate::error::{Error, Result};
 /// Most harmonics accepted (the Jacobian is (2H+1)² and each column an FFT of ≥ 16 H samples).
 pub const MAX_HARMONICS: usize = 256;
 
+/// Most solutions on one branch (a bound on memory and time: each holds 2H + 1 coefficients
+/// and costs a Newton solve and a Floquet analysis).
+pub const MAX_BRANCH_POINTS: usize = 100_000;
+
 /// What to compute: a speed range, a nominal step and the number of harmonics.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ResponseOptions {
@@ -131,7 +135,7 @@ pub fn frequency_response(model: &TorsionalModel, options: &ResponseOptions) -> 
         end: to,
         max_step: step,
         min_step: step * 1e-6,
-        max_points: 200 * options.points + 2000,
+        max_points: (200 * options.points + 2000).min(MAX_BRANCH_POINTS),
     };
     let (branch, branch_end) = continuation::continue_branch(&hb, first, &along(start, end), &[]);
     let mut points: Vec<ResponsePoint> = branch.iter().map(|p| response_point(&hb, p, 0)).collect();

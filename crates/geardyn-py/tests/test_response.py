@@ -1,0 +1,27 @@
+"""geardyn.response gives the CLI's `geardyn response --json` exactly (the same pipeline), and
+bad input raises CaseError naming the flag or key."""
+
+import json
+
+import pytest
+
+import geardyn as gd
+
+
+def test_response_gives_the_cli_json(root, cli):
+    case = root / "examples" / "frequency-response.toml"
+    expected = json.loads(cli("response", case, "--speeds", "10000:28000:20", "--json").stdout)
+    got = gd.response(gd.Case.from_file(case), "10000:28000:20")
+    assert got == expected
+    assert {"no_impact", "single_sided", "double_sided"} <= {r["regime"] for r in got["results"]}
+    assert any(not r["stable"] for r in got["results"])
+
+
+def test_bad_speeds_and_a_motor_drive_raise_case_errors(root):
+    case = gd.Case.from_file(root / "examples" / "frequency-response.toml")
+    with pytest.raises(gd.CaseError, match="--speeds"):
+        gd.response(case, "10000-28000")
+    with pytest.raises(gd.CaseError, match="--harmonics"):
+        gd.response(case, "10000:28000:20", harmonics=2)
+    with pytest.raises(gd.CaseError, match="operating.drive"):
+        gd.response(gd.Case.from_file(root / "examples" / "paper.toml"), "10000:28000:20")
