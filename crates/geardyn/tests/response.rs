@@ -4,7 +4,8 @@
 //!   and its Floquet multipliers |μ| = exp(−c T/(2 m_e)), to 1e-6;
 //! - Liouville's formula det M = exp(−∫ c/m_e dt) for the monodromy of a no-impact solution;
 //! - long time integrations of the 2-DOF model (the library's integrator, DOPRI5 at 1e-10) where
-//!   the solution is unique and stable: DTE RMS within 1 % (measured: ~1e-4);
+//!   the solution is unique and stable: DTE RMS within 1 % (measured: 4e-6 without impacts, 1e-6
+//!   with contact loss);
 //! - convergence in the number of harmonics;
 //! - with backlash at light load across the primary resonance: turning points, an unstable branch
 //!   between them, Floquet multipliers through +1 at the turns, coexisting stable solutions; and
@@ -48,6 +49,7 @@ fn the_linear_limit_is_the_damped_oscillator_in_closed_form() {
         let w = nu * osc.natural_frequency();
         let amplitude = me * error * w * w / ((k - me * w * w).powi(2) + (c * w).powi(2)).sqrt();
         let hb_amplitude = osc.length * x[1].hypot(x[2]);
+        println!("ν {nu}: amplitude relative error {:.1e}", relative(hb_amplitude, amplitude));
         assert!(relative(hb_amplitude, amplitude) < 1e-6, "ν {nu}: {hb_amplitude:e} vs {amplitude:e}");
         assert!(relative(osc.length * x[0], osc.force / k) < 1e-9);
         assert!(x[3..].iter().all(|v| v.abs() < 1e-9 * x[1].hypot(x[2])), "higher harmonics at ν {nu}");
@@ -55,6 +57,7 @@ fn the_linear_limit_is_the_damped_oscillator_in_closed_form() {
         let wave = hb.waveform(&x);
         let fl = PeriodMap::new(&osc, nu).floquet([wave.x[0], wave.dx[0]]);
         let decay = (-c * std::f64::consts::TAU / w / (2.0 * me)).exp();
+        println!("ν {nu}: |μ| relative error {:.1e}", relative(fl.largest_modulus(), decay));
         assert!(
             relative(fl.largest_modulus(), decay) < 1e-6,
             "ν {nu}: μ {} vs {decay}",
@@ -102,6 +105,7 @@ fn the_monodromy_of_a_no_impact_solution_has_liouvilles_determinant() {
     let det = (-std::f64::consts::TAU * mean / nu).exp();
     let mm = fl.monodromy;
     let got = mm[0][0] * mm[1][1] - mm[0][1] * mm[1][0];
+    println!("det M {got} vs Liouville {det}: relative {:.1e}", relative(got, det));
     assert!(relative(got, det) < 1e-5, "det M {got} vs {det}");
 }
 

@@ -18,8 +18,8 @@ use crate::dynamics::{ContactMode, MeshMode};
 use super::oscillator::{MeshInterval, MeshOscillator};
 
 /// Tolerance on |μ| − 1 for a stable solution (the finite-difference monodromy matches the
-/// closed-form multipliers of the linear limit to 1e-6; at a turning point one multiplier
-/// passes +1).
+/// closed-form multipliers of the linear limit to 1e-9 and Liouville's determinant with the
+/// square-wave stiffness to 4e-6; at a turning point one multiplier passes +1).
 pub const STABILITY_TOLERANCE: f64 = 1e-5;
 
 /// RK4 steps over one mesh period at ν = 1 (more at lower ν: at least 200 per natural period).
