@@ -188,7 +188,7 @@ fn check_harmonics_reach_resonance(
 }
 
 /// A case with a periodic steady state at the mesh period: a pair (not a train), a constant
-/// operating point with a torque drive.
+/// operating point with a torque or motor drive.
 fn check_periodic_case(loaded: &LoadedCase) -> CaseResult<()> {
     let case = &loaded.case;
     if case.is_train() {
@@ -210,13 +210,12 @@ fn check_periodic_case(loaded: &LoadedCase) -> CaseResult<()> {
     if op.speed_fluctuation.is_some() {
         return Err(invalid("operating.speed_fluctuation", "(random speed noise)", no_steady, fix).into());
     }
-    if op.drive != DriveName::Torque {
-        let value = if op.drive == DriveName::Motor { "motor" } else { "speed" };
+    if op.drive == DriveName::Speed {
         return Err(invalid(
             "operating.drive",
-            value,
-            "geardyn response holds the speed constant with a torque drive balanced by the load torque",
-            "set operating.drive = \"torque\" (and leave operating.load = \"torque\" at its default i·torque_nm)",
+            "speed",
+            "geardyn response solves the pair with both wheels free (a prescribed pinion speed is another equation)",
+            "set operating.drive = \"torque\" or \"motor\" (the motor then turns at each speed of --speeds)",
         )
         .into());
     }

@@ -88,6 +88,23 @@ fn harmonic_balance_equals_the_simulate_pipeline_where_the_solution_is_unique() 
 }
 
 #[test]
+fn the_seed_case_with_its_motor_drive_jumps_with_contact_loss() {
+    // examples/paper.toml as it is: the motor drive, 130 N m, no backlash.
+    let v: Value = serde_json::from_str(&ok(&[
+        "response",
+        "examples/paper.toml",
+        "--speeds",
+        "10000:28000:30",
+        "--json",
+    ]))
+    .unwrap();
+    assert!(!v["turning_points"].as_array().unwrap().is_empty());
+    let rows = v["results"].as_array().unwrap();
+    assert!(rows.iter().any(|r| r["regime"] == "single_sided") && rows.iter().any(|r| r["stable"] == false));
+    assert!(rows.iter().all(|r| r["regime"] != "double_sided"), "no back flanks without backlash");
+}
+
+#[test]
 fn the_table_and_the_plot() {
     let out = ok(&["response", CASE, "--speeds", "20000:26000:8"]);
     assert!(out.contains("speed (rpm)") && out.contains("no_impact"), "{out}");
@@ -113,8 +130,8 @@ fn bad_input_names_the_flag_or_key_and_says_what_to_do() {
     assert!(e.contains("--harmonics") && e.contains("contact events"), "{e}");
     let e = run(CASE, &["--speeds", "1200:1300:5"]);
     assert!(e.contains("--harmonics = 16") && e.contains("use --harmonics 25"), "{e}");
-    let e = run("examples/paper.toml", &speeds);
-    assert!(e.contains("operating.drive") && e.contains("motor") && e.contains("\"torque\""), "{e}");
+    let e = run(CASE, &["--speeds", "10000:28000:20", "--set", "operating.drive=speed"]);
+    assert!(e.contains("operating.drive = speed") && e.contains("\"torque\" or \"motor\""), "{e}");
     let e = run("examples/run-up.toml", &speeds);
     assert!(e.contains("operating.speed_profile") && e.contains("no periodic steady state"), "{e}");
     let e = run("examples/two-stage.toml", &speeds);

@@ -17,11 +17,11 @@ def test_response_gives_the_cli_json(root, cli):
     assert any(not r["stable"] for r in got["results"])
 
 
-def test_bad_speeds_and_a_motor_drive_raise_case_errors(root):
+def test_bad_speeds_and_a_speed_drive_raise_case_errors(root):
     case = gd.Case.from_file(root / "examples" / "frequency-response.toml")
     with pytest.raises(gd.CaseError, match="--speeds"):
         gd.response(case, "10000-28000")
     with pytest.raises(gd.CaseError, match="--harmonics"):
         gd.response(case, "10000:28000:20", harmonics=2)
     with pytest.raises(gd.CaseError, match="operating.drive"):
-        gd.response(gd.Case.from_file(root / "examples" / "paper.toml"), "10000:28000:20")
+        gd.response(case.with_set(["operating.drive=speed"]), "10000:28000:20")

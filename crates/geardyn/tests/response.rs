@@ -142,6 +142,29 @@ fn harmonic_balance_equals_a_long_time_integration_where_the_solution_is_unique(
 }
 
 #[test]
+fn a_motor_drive_has_the_torque_drives_response_and_equals_its_time_integration() {
+    // The seed's motor (slip 2 %) rated at the speed of each solution acts on the rigid-body
+    // speed only, so the periodic δ is the torque drive's; checked against a 2-DOF run of the
+    // motor-driven pair at ν = 1 (contact loss).
+    let g = geometry(0.0);
+    let torque_drive = rectangular_pair(0.0, 130.0, 0.08);
+    let osc = MeshOscillator::new(&torque_drive).unwrap();
+    let nu = 1.0;
+    let speed = osc.pinion_speed(nu);
+    let mut o = geardyn::dynamics::DynamicsOptions::motor(speed, 130.0, g.gear_ratio);
+    o.damping = torque_options(&g, 130.0, 0.08).damping;
+    let motor = model(&g, rectangular_mesh(&g, 0.0), &o);
+    let (a, b) = (MeshOscillator::new(&motor).unwrap(), osc);
+    assert!(relative(a.force, b.force) < 1e-12);
+    let hb = HarmonicBalance::new(&a, 48);
+    let x = hb.solve(&hb.static_guess(), nu).unwrap();
+    let rms = a.length * harmonic_balance::rms(&x);
+    let timed = integrated_rms(&motor, speed);
+    println!("motor drive at ν {nu}: HB {rms:.6e} m, time integration {timed:.6e} m");
+    assert!(relative(rms, timed) < 0.01, "HB {rms} vs {timed}");
+}
+
+#[test]
 fn the_rms_converges_as_harmonics_are_added() {
     let m = rectangular_pair(0.0, 130.0, 0.08);
     let osc = MeshOscillator::new(&m).unwrap();
@@ -226,12 +249,10 @@ fn options_out_of_range_are_errors() {
         assert!(frequency_response(&m, &bad).is_err(), "{bad:?}");
     }
     let g = geometry(0.0);
-    let motor = model(
-        &g,
-        rectangular_mesh(&g, 0.0),
-        &geardyn::dynamics::DynamicsOptions::motor(SPEED, 130.0, g.gear_ratio),
-    );
-    let e = frequency_response(&motor, &base).unwrap_err().to_string();
+    let mut prescribed = torque_options(&g, 130.0, 0.08);
+    prescribed.drive = geardyn::dynamics::Drive::Speed { speed: SPEED };
+    let speed_drive = model(&g, rectangular_mesh(&g, 0.0), &prescribed);
+    let e = frequency_response(&speed_drive, &base).unwrap_err().to_string();
     assert!(e.contains("operating.drive = \"torque\""), "{e}");
     let cracked = model(&g, rectangular_mesh(&g, 0.3), &torque_options(&g, 130.0, 0.08));
     let e = frequency_response(&cracked, &base).unwrap_err().to_string();

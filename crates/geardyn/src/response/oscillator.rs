@@ -67,9 +67,10 @@ pub struct MeshInterval {
 
 impl<'a> MeshOscillator<'a> {
     /// The periodic problem of a torsional model, or why it has no periodic steady state at
-    /// the mesh period: it needs a constant drive torque balanced by a constant load torque (a
-    /// constant mean speed), no operating profile or speed fluctuation, no friction, no bearing
-    /// friction, no transmission error or separations, and the same stiffness on every tooth.
+    /// the mesh period: it needs a constant drive torque balanced by a constant load torque, or
+    /// a motor against a constant load torque (a constant mean speed), no operating profile or
+    /// speed fluctuation, no friction, no bearing friction, no transmission error other than at
+    /// mesh orders, no separations, and the same stiffness on every tooth.
     pub fn new(model: &'a TorsionalModel) -> Result<MeshOscillator<'a>> {
         let force = check_periodic(model)?;
         let mean_stiffness = model.mesh.healthy_mean();
@@ -236,25 +237,31 @@ fn check_periodic(m: &TorsionalModel) -> Result<f64> {
              [operating] speed_profile/load_profile/speed_fluctuation (the response sweeps the speed itself)",
         );
     }
-    let t_in = match &m.drive {
-        Drive::Torque { mean, ripple, pulsation } if ripple.is_empty() && *pulsation == 0.0 => *mean,
-        _ => {
-            return unsupported(
-                "solves the pair at a constant speed held by balanced torques: set operating.drive = \
-                 \"torque\" (no ripple, no pulsation) and operating.load = \"torque\"",
-            )
-        }
-    };
     let Load::Torque { torque: t_out } = m.load else {
         return unsupported("needs a constant load torque: set operating.load = \"torque\"");
     };
     let [r1, r2] = m.base_radius;
-    if (t_in / r1 - t_out / r2).abs() > 1e-9 * (t_in / r1).abs().max(1e-300) {
-        return unsupported(
-            "drive and load torques that do not balance (T_out ≠ i·T_in) accelerate the pair: \
-             there is no steady speed; leave the load torque at its default i·T_in",
-        );
-    }
+    let t_in = match &m.drive {
+        Drive::Torque { mean, ripple, pulsation } if ripple.is_empty() && *pulsation == 0.0 => {
+            if (mean / r1 - t_out / r2).abs() > 1e-9 * (mean / r1).abs().max(1e-300) {
+                return unsupported(
+                    "drive and load torques that do not balance (T_out ≠ i·T_in) accelerate the pair: \
+                     there is no steady speed; leave the load torque at its default i·T_in",
+                );
+            }
+            *mean
+        }
+        // The motor acts on the rigid-body speed, which the mesh force does not change
+        // (drive::rigid_body_speed_weights): in the steady state it turns at its speed and
+        // delivers the load's torque, T_in = T_out rb1/rb2, whatever its line's slope.
+        Drive::Motor { .. } => t_out * r1 / r2,
+        _ => {
+            return unsupported(
+                "solves the pair at a constant speed held by its torques: set operating.drive = \
+                 \"torque\" (no ripple, no pulsation) or \"motor\"",
+            )
+        }
+    };
     if !m.friction.is_none() || m.bearing.is_some() {
         return unsupported("has no flank or bearing friction yet: set friction.model = \"none\" and bearing.friction_coefficient = 0");
     }
