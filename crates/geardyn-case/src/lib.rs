@@ -48,6 +48,7 @@ pub mod pair_rules;
 pub mod pipeline;
 pub mod plausibility;
 pub mod response;
+pub mod response_sweep;
 pub mod run;
 pub mod schema;
 pub mod sensor;

@@ -91,6 +91,9 @@ pub struct ResponseReport {
     pub turning_points: Vec<TurningPoint>,
     /// The solutions, branches in order, each in order of its arc length.
     pub results: Vec<ResponseRow>,
+    /// Time-integration sweeps up and down the range (`--sweeps`; absent when not asked for).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub sweeps: Vec<crate::response_sweep::SweepPoint>,
 }
 
 /// Parses `A:B:N` (rpm, rpm, points), checking each part.
@@ -267,6 +270,7 @@ fn report(
         branches: r.ends.iter().map(|e| branch_end_name(*e)).collect(),
         turning_points,
         results,
+        sweeps: Vec::new(),
     }
 }
 

@@ -78,6 +78,10 @@ enum Command {
         /// Plot DTE RMS against speed: stable solid, unstable dashed, regimes marked (PNG or SVG).
         #[arg(long, value_name = "FILE.png|FILE.svg")]
         plot: Option<PathBuf>,
+        /// Also run time-integration sweeps up and down the range at M speeds (each starting
+        /// from the state the previous speed ended in), listed and overlaid on the plot.
+        #[arg(long, value_name = "M")]
+        sweeps: Option<usize>,
     },
     /// Mesh stiffness over a pinion revolution: statistics, ISO 6336 and Hertz references,
     /// CSV, plot, crack table.
@@ -272,10 +276,16 @@ fn run(cli: Cli) -> CliResult<()> {
         Command::Modes { case, json, angle_deg, plot } => {
             commands::modes::run(&case.case, &case.set, json, angle_deg, plot.as_deref())
         }
-        Command::Response { case, speeds, harmonics, json, plot } => commands::response::run(
+        Command::Response { case, speeds, harmonics, json, plot, sweeps } => commands::response::run(
             &case.case,
             &case.set,
-            &commands::response::ResponseArgs { speeds: &speeds, harmonics, json, plot: plot.as_deref() },
+            &commands::response::ResponseArgs {
+                speeds: &speeds,
+                harmonics,
+                json,
+                plot: plot.as_deref(),
+                sweeps,
+            },
         ),
         Command::Ste { case, torque_nm, json, plot, out } => commands::ste::run(
             &case.case,

@@ -163,3 +163,53 @@ fn bad_input_names_the_flag_or_key_and_says_what_to_do() {
     );
     assert!(e.contains("friction"), "{e}");
 }
+
+/// The DTE RMS of the stable solutions at `rpm`: linear between consecutive stable rows of a
+/// branch that bracket it.
+fn stable_levels(rows: &[Value], rpm: f64) -> Vec<f64> {
+    let f = |r: &Value, k: &str| r[k].as_f64().unwrap();
+    rows.windows(2)
+        .filter(|w| w[0]["branch"] == w[1]["branch"] && w[0]["stable"] == true && w[1]["stable"] == true)
+        .filter(|w| {
+            let (a, b) = (f(&w[0], "speed_rpm") - rpm, f(&w[1], "speed_rpm") - rpm);
+            a * b <= 0.0 || a.abs().min(b.abs()) < 1e-6
+        })
+        .map(|w| {
+            let (x0, x1) = (f(&w[0], "speed_rpm"), f(&w[1], "speed_rpm"));
+            let t = if x1 == x0 { 0.0 } else { (rpm - x0) / (x1 - x0) };
+            f(&w[0], "dte_rms_m") + t * (f(&w[1], "dte_rms_m") - f(&w[0], "dte_rms_m"))
+        })
+        .collect()
+}
+
+#[test]
+fn time_integration_sweeps_up_and_down_land_on_the_branches_it_calls_stable() {
+    // The claim: a sweep up follows the lower branch to its turn (16 100 rpm) and jumps,
+    // a sweep down follows the upper one to 10 546 rpm; every swept speed sits on a stable
+    // branch of the harmonic balance (measured: within 0.3 %, the worst next to a turn).
+    let v = response_json(&["--speeds", "10000:28000:60", "--sweeps", "19"]);
+    let rows = v["results"].as_array().unwrap();
+    let sweeps = v["sweeps"].as_array().unwrap();
+    assert_eq!(sweeps.len(), 38);
+    let mut worst = 0.0f64;
+    for p in sweeps {
+        let (rpm, rms) = (p["speed_rpm"].as_f64().unwrap(), p["dte_rms_m"].as_f64().unwrap());
+        let levels = stable_levels(rows, rpm);
+        let nearest = levels.iter().map(|l| (l - rms).abs() / rms).fold(f64::INFINITY, f64::min);
+        worst = worst.max(nearest);
+        assert!(nearest < 0.01, "{} {rpm} rpm: RMS {rms:e}, stable levels {levels:?}", p["direction"]);
+    }
+    println!("sweeps: largest distance to a stable branch {worst:.2e}");
+    // Both directions meet at 13 000 rpm on different branches (the hysteresis).
+    let at = |d: &str| {
+        sweeps.iter().find(|p| p["direction"] == d && p["speed_rpm"].as_f64().unwrap() == 13000.0).unwrap()
+            ["dte_rms_m"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!(at("down") > 2.0 * at("up"), "up {} down {}", at("up"), at("down"));
+    // Without --sweeps the JSON has none.
+    assert!(response_json(&["--speeds", "20000:26000:5"]).get("sweeps").is_none());
+    let e = fails(&["response", CASE, "--speeds", "20000:26000:5", "--sweeps", "1"]);
+    assert!(e.contains("--sweeps"), "{e}");
+}

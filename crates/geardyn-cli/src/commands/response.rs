@@ -21,14 +21,19 @@ pub struct ResponseArgs<'a> {
     pub json: bool,
     /// `--plot FILE`.
     pub plot: Option<&'a Path>,
+    /// `--sweeps M`: time-integration sweeps up and down at M speeds.
+    pub sweeps: Option<usize>,
 }
 
 /// Prints the response as a table or JSON and draws it when asked.
 pub fn run(path: &Path, overrides: &[String], args: &ResponseArgs) -> CliResult<()> {
     let speeds = parse_speeds(args.speeds)?;
     let loaded = geardyn_case::load::load_case(path, overrides)?;
-    let report = response_report(&loaded, speeds, args.harmonics)?;
+    let mut report = response_report(&loaded, speeds, args.harmonics)?;
     warn_of_unfinished_branches(&report);
+    if let Some(count) = args.sweeps {
+        report.sweeps = geardyn_case::response_sweep::time_sweeps(&loaded, speeds, count)?;
+    }
     if args.json {
         let text = serde_json::to_string_pretty(&report).expect("a report of finite numbers serialises");
         print_stdout(&format!("{text}\n"));
@@ -71,6 +76,15 @@ fn table(r: &ResponseReport) -> String {
             if row.stable { "yes" } else { "no" },
             row.regime
         ));
+    }
+    if !r.sweeps.is_empty() {
+        out.push_str(&format!(
+            "\ntime-integration sweeps\n{:>9} {:>11} {:>11}\n",
+            "direction", "speed (rpm)", "RMS (µm)"
+        ));
+        for p in &r.sweeps {
+            out.push_str(&format!("{:>9} {:>11.1} {:>11.5}\n", p.direction, p.speed_rpm, p.dte_rms_m * 1e6));
+        }
     }
     out
 }

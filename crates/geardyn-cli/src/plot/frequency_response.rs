@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use geardyn_case::response::{ResponseReport, ResponseRow};
+use geardyn_case::response_sweep::SweepPoint;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -102,6 +103,7 @@ impl Drawing for ResponsePlot<'_> {
             }
         }
         legend_entries(&mut chart, rows).map_err(err)?;
+        sweep_markers(&mut chart, &self.report.sweeps).map_err(err)?;
         let turns = self
             .report
             .turning_points
@@ -147,5 +149,28 @@ fn legend_entries<'a, DB: DrawingBackend + 'a>(
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
         }
     }
+    Ok(())
+}
+
+/// The time-integration sweeps: up as triangles, down as crosses.
+fn sweep_markers<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    sweeps: &[SweepPoint],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let at = |d: &'static str| {
+        sweeps.iter().filter(move |p| p.direction == d).map(|p| (p.speed_rpm, p.dte_rms_m * 1e6))
+    };
+    if sweeps.is_empty() {
+        return Ok(());
+    }
+    let black = BLACK.stroke_width(2);
+    chart
+        .draw_series(at("up").map(|xy| TriangleMarker::new(xy, 6, black)))?
+        .label("time integration, sweep up")
+        .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 6, black));
+    chart
+        .draw_series(at("down").map(|xy| Cross::new(xy, 5, black)))?
+        .label("time integration, sweep down")
+        .legend(move |(x, y)| Cross::new((x + 10, y), 5, black));
     Ok(())
 }
