@@ -112,19 +112,28 @@ pub fn friction<'py>(py: Python<'py>, case: &PyCase) -> PyResult<Bound<'py, PyAn
 /// The nonlinear frequency response over `speeds` (`"FROM:TO:POINTS"` in rpm, as the CLI's
 /// `--speeds`) with `harmonics` harmonics, as `geardyn response --json`: `results` (speed_rpm,
 /// mesh_frequency_hz, dte_rms_m, dte_peak_to_peak_m, stable, regime, branch, …), the turning
-/// points and how each branch ended. The GIL is released while it computes.
+/// points and how each branch ended; with `sweeps=M` also `sweeps`, time-integration sweeps up
+/// and down at M speeds (as `--sweeps M`). The GIL is released while it computes.
 #[pyfunction]
-#[pyo3(signature = (case, speeds, harmonics=geardyn_case::response::DEFAULT_HARMONICS))]
+#[pyo3(signature = (case, speeds, harmonics=geardyn_case::response::DEFAULT_HARMONICS, sweeps=None))]
 pub fn response<'py>(
     py: Python<'py>,
     case: &PyCase,
     speeds: &str,
     harmonics: usize,
+    sweeps: Option<usize>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let range = geardyn_case::response::parse_speeds(speeds).or_raise(py)?;
     let loaded = &case.loaded;
-    let report =
-        py.detach(|| geardyn_case::response::response_report(loaded, range, harmonics)).or_raise(py)?;
+    let report = py
+        .detach(|| {
+            let mut report = geardyn_case::response::response_report(loaded, range, harmonics)?;
+            if let Some(count) = sweeps {
+                report.sweeps = geardyn_case::response_sweep::time_sweeps(loaded, range, count)?;
+            }
+            Ok::<_, geardyn_case::CaseError>(report)
+        })
+        .or_raise(py)?;
     report_to_py(py, &report)
 }
 

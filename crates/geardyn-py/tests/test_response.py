@@ -17,6 +17,15 @@ def test_response_gives_the_cli_json(root, cli):
     assert any(not r["stable"] for r in got["results"])
 
 
+def test_response_sweeps_give_the_cli_json(root, cli):
+    case = root / "examples" / "frequency-response.toml"
+    args = ("--speeds", "20000:26000:5", "--sweeps", "3", "--json")
+    expected = json.loads(cli("response", case, *args).stdout)
+    got = gd.response(gd.Case.from_file(case), "20000:26000:5", sweeps=3)
+    assert got == expected
+    assert [p["direction"] for p in got["sweeps"]] == ["up"] * 3 + ["down"] * 3
+
+
 def test_bad_speeds_and_a_speed_drive_raise_case_errors(root):
     case = gd.Case.from_file(root / "examples" / "frequency-response.toml")
     with pytest.raises(gd.CaseError, match="--speeds"):

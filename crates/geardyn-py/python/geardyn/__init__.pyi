@@ -91,11 +91,12 @@ def stiffness(case: Case, revolutions: Optional[float] = ...) -> Dict[str, Any]:
 def friction(case: Case) -> Dict[str, Any]:
     """The flank friction over one engagement, as ``geardyn friction --json``."""
 
-def response(case: Case, speeds: str, harmonics: int = ...) -> Dict[str, Any]:
+def response(case: Case, speeds: str, harmonics: int = ..., sweeps: Optional[int] = ...) -> Dict[str, Any]:
     """The nonlinear frequency response over ``speeds`` (``"FROM:TO:POINTS"``, rpm) by harmonic
     balance with ``harmonics`` harmonics (default 16), as ``geardyn response --json``: ``results``
     (speed_rpm, mesh_frequency_hz, dte_rms_m, dte_peak_to_peak_m, stable, regime, branch, …),
-    ``turning_points``, ``branches``."""
+    ``turning_points``, ``branches``; with ``sweeps=M`` also ``sweeps`` (time-integration sweeps
+    up and down at M speeds, as ``--sweeps M``)."""
 
 def simulate(case: Case) -> Run:
     """Simulates the case as ``geardyn simulate``; releases the GIL while it integrates."""
