@@ -1,0 +1,215 @@
+//! `geardyn response` end to end (SPEC §5.7): the `results[]` keys, branches in arc-length order,
+//! the example's turning points, unstable branch and three regimes, the plot; the harmonic
+//! balance against the `simulate` pipeline's `summary.json` `dte_m.rms` (a long DOPRI5 run, its
+//! transient discarded by `settle_revolutions`) where the solution is unique and stable, within
+//! 1 % (measured: ~6e-5); and bad input named (flag or key, value, rule, what to do).
+
+mod common;
+
+use common::*;
+use serde_json::Value;
+
+const CASE: &str = "examples/frequency-response.toml";
+
+fn response_json(args: &[&str]) -> Value {
+    let mut all = vec!["response", CASE, "--json"];
+    all.extend_from_slice(args);
+    serde_json::from_str(&ok(&all)).unwrap()
+}
+
+#[test]
+fn the_example_has_turning_points_an_unstable_branch_and_all_three_regimes() {
+    let v = response_json(&["--speeds", "10000:28000:40"]);
+    let rows = v["results"].as_array().unwrap();
+    for key in
+        ["speed_rpm", "mesh_frequency_hz", "dte_rms_m", "dte_peak_to_peak_m", "stable", "regime", "branch"]
+    {
+        assert!(rows.iter().all(|r| r.get(key).is_some()), "results[] has {key}");
+    }
+    // Branches in order, each in arc-length order; mesh frequency z1 n1.
+    for w in rows.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        let same = a["branch"] == b["branch"];
+        assert!(!same || a["arc_length"].as_f64() < b["arc_length"].as_f64());
+        assert!(a["branch"].as_u64() <= b["branch"].as_u64());
+    }
+    for r in rows {
+        let f = r["speed_rpm"].as_f64().unwrap() / 60.0 * 19.0;
+        assert!((r["mesh_frequency_hz"].as_f64().unwrap() - f).abs() < 1e-9 * f);
+    }
+    assert!(v["turning_points"].as_array().unwrap().len() >= 2);
+    assert!(rows.iter().any(|r| r["stable"] == false));
+    for regime in ["no_impact", "single_sided", "double_sided"] {
+        assert!(rows.iter().any(|r| r["regime"] == regime), "{regime}");
+    }
+    // Coexisting stable solutions at 13 000 rpm (the lower no-impact and the upper impacting one).
+    let near: Vec<f64> = rows
+        .iter()
+        .filter(|r| r["stable"] == true && (r["speed_rpm"].as_f64().unwrap() - 13000.0).abs() < 300.0)
+        .map(|r| r["dte_rms_m"].as_f64().unwrap())
+        .collect();
+    let (lo, hi) = near.iter().fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
+    assert!(hi > 1.5 * lo, "two stable levels near 13 000 rpm: {near:?}");
+}
+
+#[test]
+fn harmonic_balance_equals_the_simulate_pipeline_where_the_solution_is_unique() {
+    // 1 200 rpm (the case's speed, far below resonance) and 24 000 rpm (above it): one stable
+    // branch each, no impact.
+    for (rpm, harmonics) in [(1200.0, "64"), (24000.0, "32")] {
+        let speeds = format!("{rpm}:{}:2", rpm + 100.0);
+        let v = response_json(&["--speeds", &speeds, "--harmonics", harmonics]);
+        let first = &v["results"][0];
+        assert_eq!(first["speed_rpm"].as_f64().unwrap().round(), rpm);
+        assert_eq!(first["stable"], true);
+        let hb = first["dte_rms_m"].as_f64().unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let set_speed = format!("operating.speed_rpm={rpm}");
+        ok(&[
+            "simulate",
+            CASE,
+            "--set",
+            &set_speed,
+            "--set",
+            "simulation.sample_rate_hz=2e6",
+            "--set",
+            "simulation.revolutions=20",
+            "--set",
+            "simulation.settle_revolutions=10",
+            "--out",
+            dir.path().to_str().unwrap(),
+        ]);
+        let summary: Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
+        let timed = summary["dte_m"]["rms"].as_f64().unwrap();
+        let error = (hb - timed).abs() / timed;
+        assert!(error < 0.01, "{rpm} rpm: HB {hb:e} vs simulate {timed:e} ({error:.2e})");
+    }
+}
+
+#[test]
+fn the_seed_case_with_its_motor_drive_jumps_with_contact_loss() {
+    // examples/paper.toml as it is: the motor drive, 130 N m, no backlash.
+    let v: Value = serde_json::from_str(&ok(&[
+        "response",
+        "examples/paper.toml",
+        "--speeds",
+        "10000:28000:30",
+        "--json",
+    ]))
+    .unwrap();
+    assert!(!v["turning_points"].as_array().unwrap().is_empty());
+    let rows = v["results"].as_array().unwrap();
+    assert!(rows.iter().any(|r| r["regime"] == "single_sided") && rows.iter().any(|r| r["stable"] == false));
+    assert!(rows.iter().all(|r| r["regime"] != "double_sided"), "no back flanks without backlash");
+}
+
+#[test]
+fn the_table_and_the_plot() {
+    let out = ok(&["response", CASE, "--speeds", "20000:26000:8"]);
+    assert!(out.contains("speed (rpm)") && out.contains("no_impact"), "{out}");
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("response.png");
+    ok(&["response", CASE, "--speeds", "10000:28000:20", "--plot", png.to_str().unwrap()]);
+    assert!(std::fs::metadata(&png).unwrap().len() > 5000);
+}
+
+#[test]
+fn bad_input_names_the_flag_or_key_and_says_what_to_do() {
+    let speeds = ["--speeds", "10000:28000:20"];
+    let run = |case: &str, extra: &[&str]| {
+        let mut args = vec!["response", case];
+        args.extend_from_slice(extra);
+        fails(&args)
+    };
+    let e = run(CASE, &["--speeds", "10000-28000"]);
+    assert!(e.contains("--speeds") && e.contains("FROM:TO:POINTS"), "{e}");
+    let e = run(CASE, &["--speeds", "28000:10000:5"]);
+    assert!(e.contains("TO must be above FROM"), "{e}");
+    let e = run(CASE, &["--speeds", "10000:28000:20", "--harmonics", "2"]);
+    assert!(e.contains("--harmonics") && e.contains("contact events"), "{e}");
+    let e = run(CASE, &["--speeds", "1200:1300:5"]);
+    assert!(e.contains("--harmonics = 16") && e.contains("use --harmonics 25"), "{e}");
+    let e = run(CASE, &["--speeds", "10000:28000:20", "--set", "operating.drive=speed"]);
+    assert!(e.contains("operating.drive = speed") && e.contains("\"torque\" or \"motor\""), "{e}");
+    let e = run("examples/run-up.toml", &speeds);
+    assert!(e.contains("operating.speed_profile") && e.contains("no periodic steady state"), "{e}");
+    let e = run("examples/two-stage.toml", &speeds);
+    assert!(e.contains("gear trains") && e.contains("not supported yet"), "{e}");
+    // A faulty tooth: the example with a stiffness reduction on pinion tooth 0.
+    let faulty = std::fs::read_to_string(root().join(CASE)).unwrap()
+        + "\n[[fault]]\nkind = \"stiffness_reduction\"\nwheel = \"pinion\"\ntooth = 0\nfraction = 0.1\n";
+    let (_dir, path) = temp_case(&faulty);
+    let e = run(path.to_str().unwrap(), &speeds);
+    assert!(e.contains("[[fault]]") && e.contains("periodic over revolutions"), "{e}");
+    // The lateral-torsional example with a torque drive.
+    let lateral = std::fs::read_to_string(root().join("examples/lateral-torsional.toml"))
+        .unwrap()
+        .replace("drive = \"motor\"", "drive = \"torque\"")
+        .replace("motor_slip = 0.02", "");
+    let (_dir, path) = temp_case(&lateral);
+    let e = run(path.to_str().unwrap(), &speeds);
+    assert!(e.contains("model.kind") && e.contains("torsional"), "{e}");
+    let e = run(
+        CASE,
+        &[
+            "--speeds",
+            "10000:28000:20",
+            "--set",
+            "friction.model=coulomb",
+            "--set",
+            "friction.coefficient=0.05",
+        ],
+    );
+    assert!(e.contains("friction"), "{e}");
+}
+
+/// The DTE RMS of the stable solutions at `rpm`: linear between consecutive stable rows of a
+/// branch that bracket it.
+fn stable_levels(rows: &[Value], rpm: f64) -> Vec<f64> {
+    let f = |r: &Value, k: &str| r[k].as_f64().unwrap();
+    rows.windows(2)
+        .filter(|w| w[0]["branch"] == w[1]["branch"] && w[0]["stable"] == true && w[1]["stable"] == true)
+        .filter(|w| {
+            let (a, b) = (f(&w[0], "speed_rpm") - rpm, f(&w[1], "speed_rpm") - rpm);
+            a * b <= 0.0 || a.abs().min(b.abs()) < 1e-6
+        })
+        .map(|w| {
+            let (x0, x1) = (f(&w[0], "speed_rpm"), f(&w[1], "speed_rpm"));
+            let t = if x1 == x0 { 0.0 } else { (rpm - x0) / (x1 - x0) };
+            f(&w[0], "dte_rms_m") + t * (f(&w[1], "dte_rms_m") - f(&w[0], "dte_rms_m"))
+        })
+        .collect()
+}
+
+#[test]
+fn time_integration_sweeps_up_and_down_land_on_the_branches_it_calls_stable() {
+    // The claim: a sweep up follows the lower branch to its turn (16 100 rpm) and jumps,
+    // a sweep down follows the upper one to 10 546 rpm; every swept speed sits on a stable
+    // branch of the harmonic balance (measured: within 0.3 %, the worst next to a turn).
+    let v = response_json(&["--speeds", "10000:28000:60", "--sweeps", "19"]);
+    let rows = v["results"].as_array().unwrap();
+    let sweeps = v["sweeps"].as_array().unwrap();
+    assert_eq!(sweeps.len(), 38);
+    let mut worst = 0.0f64;
+    for p in sweeps {
+        let (rpm, rms) = (p["speed_rpm"].as_f64().unwrap(), p["dte_rms_m"].as_f64().unwrap());
+        let levels = stable_levels(rows, rpm);
+        let nearest = levels.iter().map(|l| (l - rms).abs() / rms).fold(f64::INFINITY, f64::min);
+        worst = worst.max(nearest);
+        assert!(nearest < 0.01, "{} {rpm} rpm: RMS {rms:e}, stable levels {levels:?}", p["direction"]);
+    }
+    println!("sweeps: largest distance to a stable branch {worst:.2e}");
+    // Both directions meet at 13 000 rpm on different branches (the hysteresis).
+    let at = |d: &str| {
+        sweeps.iter().find(|p| p["direction"] == d && p["speed_rpm"].as_f64().unwrap() == 13000.0).unwrap()
+            ["dte_rms_m"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!(at("down") > 2.0 * at("up"), "up {} down {}", at("up"), at("down"));
+    // Without --sweeps the JSON has none.
+    assert!(response_json(&["--speeds", "20000:26000:5"]).get("sweeps").is_none());
+    let e = fails(&["response", CASE, "--speeds", "20000:26000:5", "--sweeps", "1"]);
+    assert!(e.contains("--sweeps"), "{e}");
+}
