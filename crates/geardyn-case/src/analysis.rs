@@ -218,7 +218,14 @@ pub struct RunAnalyzer {
     faulty_tooth_angle_rad: Option<f64>,
     /// Written samples still to skip before the analysed window.
     skip: usize,
+    /// Why this record cannot be analysed at all (then nothing is kept).
+    untrackable: Option<String>,
 }
+
+/// Most samples per revolution the order tracking takes (2²⁴: its buffers are a few revolutions
+/// of these, 128 MiB each). Beyond it the shaft turns so slowly at the record's rate that no
+/// record this long could hold one revolution for the TSA.
+pub const MAX_SAMPLES_PER_REVOLUTION: usize = 1 << 24;
 
 /// The checks of `[analysis]` that need no model: the noise RMS and the revolutions kept.
 pub(crate) fn check_section(section: &AnalysisSection) -> CaseResult<()> {
@@ -325,7 +332,18 @@ impl RunAnalyzer {
     /// `max_revolutions` revolutions of it (all of a shorter record).
     pub fn new(mut summary: AnalysisSummary, samples: usize) -> CaseResult<RunAnalyzer> {
         let model = |source| CaseError::Model { context: "the signal analysis".into(), source };
-        let n = summary.samples_per_revolution;
+        let untrackable = (summary.samples_per_revolution > MAX_SAMPLES_PER_REVOLUTION).then(|| {
+            format!(
+                "indicators omitted: one revolution at {:.3e} Hz spans {} samples at {} Hz (more than {}): the \
+                 shaft turns too slowly for a time-synchronous average; raise the speed or lower the sample rate",
+                summary.shaft_hz, summary.samples_per_revolution, summary.sample_rate_hz, MAX_SAMPLES_PER_REVOLUTION
+            )
+        });
+        // Untrackable: nothing is kept (a minimal grid, never fed; the summary keeps the number).
+        let (n, samples) = match untrackable {
+            Some(_) => (summary.teeth[0].max(4) as usize, 0),
+            None => (summary.samples_per_revolution, samples),
+        };
         let fs = summary.sample_rate_hz;
         let skip = *summary.first_sample.get_or_insert_with(|| {
             let window = (summary.max_revolutions * fs / summary.shaft_hz).ceil() as usize + 2;
@@ -350,6 +368,7 @@ impl RunAnalyzer {
             noise,
             summary,
             skip,
+            untrackable,
         })
     }
 
@@ -380,6 +399,9 @@ impl RunAnalyzer {
     /// Adds a noise-free sample (θ1, ω1, value, rate) and the value measured with noise: the
     /// record analysed is the measured one, the resampling check runs on the noise-free one.
     pub fn push_measured(&mut self, clean: TrackedSample, measured: f64) {
+        if self.untrackable.is_some() {
+            return;
+        }
         if self.skip > 0 {
             self.skip -= 1;
             return;
@@ -398,8 +420,19 @@ impl RunAnalyzer {
     /// Runs the analysis. Never fails: what cannot be computed is a warning.
     pub fn finish(self) -> RunAnalysis {
         let RunAnalyzer {
-            mut summary, values, resampler, check, known_error, faulty_tooth_angle_rad, ..
+            mut summary,
+            values,
+            resampler,
+            check,
+            known_error,
+            faulty_tooth_angle_rad,
+            untrackable,
+            ..
         } = self;
+        if let Some(reason) = untrackable {
+            summary.warnings.push(reason);
+            return RunAnalysis::without_indicators(summary);
+        }
         let shaft_hz = resampler.mean_shaft_frequency();
         let revolutions = shaft_hz * values.len().saturating_sub(1) as f64 / summary.sample_rate_hz;
         let (lo, hi) =

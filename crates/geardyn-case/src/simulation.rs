@@ -36,6 +36,10 @@ pub struct RunContext {
     /// The last time of an operating profile (s from the first written sample): the written
     /// duration when neither `duration_s` nor `revolutions` is given.
     pub profile_end: Option<f64>,
+    /// A motor drive's pull-back rate b/J over 2π (b the slope of its torque line, J the
+    /// rigid-body inertia it turns), Hz; 0 without a motor. The integrator must resolve it as
+    /// it resolves the mesh mode.
+    pub motor_frequency: f64,
 }
 
 /// The settling time of a section at the initial pinion speed (rad/s), s (0 for a bad
@@ -146,7 +150,20 @@ fn check_work(
             }
         }
         Method::DormandPrince { .. } => {
-            let steps = total * ctx.natural_frequency * MIN_STEPS_PER_NATURAL_PERIOD;
+            let steps = total * ctx.natural_frequency.max(ctx.motor_frequency) * MIN_STEPS_PER_NATURAL_PERIOD;
+            if steps > limit && ctx.motor_frequency > ctx.natural_frequency {
+                return Err(invalid(
+                    "operating.drive",
+                    format!("\"motor\" at {:.4e} rpm", ctx.pinion_speed * 30.0 / std::f64::consts::PI),
+                    &format!(
+                        "the motor's torque line is so steep at this speed that it pulls the speed back at \
+                         {:.2e} Hz (b/J/2π), above the mesh's natural frequency ({:.0} Hz): the run would need at \
+                         least {steps:.2e} integrator steps, more than the solver's limit of {limit:e}",
+                        ctx.motor_frequency, ctx.natural_frequency
+                    ),
+                    "use drive = \"speed\" (a prescribed speed) at this speed, raise operating.speed_rpm, or simulate less",
+                ));
+            }
             if steps > limit {
                 let (key, value) = match (settle > duration, s.duration_s.is_some()) {
                     (true, _) => (

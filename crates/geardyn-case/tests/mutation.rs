@@ -259,11 +259,10 @@ fn name_seed(path: &Path) -> u64 {
 
 /// A finding of this test when examples/frequency-response.toml shifted the old shared stream
 /// (issue 29): the two-stage train at 1e-9 rpm with a motor drive (its torque line's slope
-/// T_r/(ω_s − ω_r) ≈ 2.4e13 N m s makes the run stiff), run for 2 ms, stops at the solver's
-/// step limit with a message that names no key. Kept, ignored, until the train (or the case
-/// checks) say which key to change: `cargo test --release -p geardyn-case --test mutation -- --ignored`.
+/// T_r/(ω_s − ω_r) ≈ 2.4e13 N m s makes the run stiff), run for 2 ms, ran to the solver's step
+/// limit with a message that named no key. The run's step estimate now counts the motor's
+/// pull-back rate b/J, and the case is refused naming `operating.drive`.
 #[test]
-#[ignore = "known: a train at ~0 rpm ends at the step limit without naming a key"]
 fn a_train_at_almost_no_speed_names_a_key() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/two-stage.toml");
     let text = std::fs::read_to_string(root).unwrap();

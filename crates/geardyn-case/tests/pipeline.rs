@@ -145,3 +145,33 @@ fn a_recorded_run_too_large_for_memory_is_refused_up_front() {
     assert_eq!(e.key(), Some("simulation.sample_rate_hz"), "{e}");
     assert!(e.to_string().contains("GB"), "{e}");
 }
+
+#[test]
+fn a_shaft_too_slow_to_track_runs_without_indicators_and_says_why() {
+    // 1e-6 rpm with a prescribed speed: one revolution spans 6e12 samples at 100 kHz. The run
+    // is fine; the analysis keeps nothing and says why (it used to try to allocate them).
+    let text = std::fs::read_to_string(root().join("examples/paper.toml"))
+        .unwrap()
+        .replace("motor_slip", "# motor_slip");
+    let sets: Vec<String> = [
+        "operating.drive=\"speed\"",
+        "operating.speed_rpm=0.000001",
+        "simulation.duration_s=0.002",
+        "simulation.settle_revolutions=0",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let case = LoadedCase::from_toml(&text, root().join("examples/paper.toml"), &sets).unwrap();
+    let run = geardyn_case::simulate(&prepare(&case).unwrap()).unwrap();
+    assert!(run.summary.indicators.is_none());
+    let a = run.summary.analysis.unwrap();
+    assert!(a.warnings.iter().any(|w| w.contains("too slowly")), "{:?}", a.warnings);
+    // With the motor drive at 1e-9 rpm the run itself is refused, naming the drive.
+    let sets = ["operating.speed_rpm=0.000000001".to_string(), "simulation.duration_s=0.002".into()];
+    let case = LoadedCase::from_file(root().join("examples/paper.toml"), &sets).unwrap();
+    match prepare(&case) {
+        Err(CaseError::Invalid(k)) => assert_eq!(k.key, "operating.drive", "{k:?}"),
+        other => panic!("expected a keyed error, got {:?}", other.map(|_| ())),
+    }
+}

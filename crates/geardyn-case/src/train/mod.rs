@@ -114,6 +114,11 @@ pub fn prepare_train(loaded: &LoadedCase) -> CaseResult<PreparedTrain> {
         mesh_frequency: top_mesh_frequency.max(mesh_frequency(geometries[0].pair.pinion.teeth, first.speed)),
         natural_frequency: top_natural / std::f64::consts::TAU,
         profile_end: None,
+        // The inertia the drive turns: every coordinate's reflected through its speed ratio.
+        motor_frequency: crate::pipeline::motor_frequency(
+            &model.drive,
+            model.inertia.iter().zip(&model.speed_ratio).map(|(j, r)| j * r * r).sum(),
+        ),
     };
     let run = run_options(&case.simulation, &ctx)?;
     let mut prepared = PreparedTrain { case: case.clone(), model, geometries, run, sensor: None };

@@ -213,6 +213,16 @@ pub fn rigid_body_speed(inertia: [f64; 2], base_radius: [f64; 2], omega: [f64; 2
     w1 * omega[0] + w2 * omega[1]
 }
 
+/// The slope of the motor's torque–speed line of [`motor_torque`], b = −dT/dω =
+/// T_r/(ω_s − ω_r) with ω_s = ω_r/(1 − s), N m s. With J the inertia it turns, b/J (1/s) is
+/// the rate at which the motor pulls a speed deviation back: it grows as 1/ω_r, so a motor
+/// drive at a very low speed is a very stiff system.
+#[inline]
+pub fn motor_line_slope(rated_torque: f64, rated_speed: f64, slip: f64) -> f64 {
+    let synchronous = rated_speed / (1.0 - slip);
+    rated_torque / (synchronous - rated_speed)
+}
+
 /// Torque of a motor with a linear torque–speed line, T = T_r (ω_s − ω)/(ω_s − ω_r) with
 /// ω_s = ω_r/(1 − s) (the linear part of an induction motor's characteristic), N m.
 #[inline]
