@@ -144,10 +144,7 @@ fn prepare_from(
         mesh_frequency: mesh_frequency(geometry.pair.pinion.teeth, options.speed),
         natural_frequency: model.natural_frequency() / std::f64::consts::TAU,
         profile_end: profile_end(case),
-        motor_frequency: motor_frequency(&model.drive, {
-            let [r1, r2] = model.base_radius;
-            model.inertia[0] + model.inertia[1] * (r1 / r2) * (r1 / r2)
-        }),
+        motor_frequency: model.drive.motor_pull_back_rate(model.reflected_inertia()) / std::f64::consts::TAU,
     };
     let run = run_options(&case.simulation, &ctx)?;
     let coupled = match coupled_options(case)? {
@@ -193,18 +190,5 @@ impl Prepared {
     /// The number of output samples the run writes.
     pub fn sample_count(&self) -> CaseResult<u64> {
         Ok(self.run.grid().map_err(CaseError::model("the output grid"))?.count)
-    }
-}
-
-/// A motor drive's pull-back rate b/J/2π for the rigid-body inertia `inertia` it turns (kg m²),
-/// Hz; 0 for another drive ([`crate::simulation::RunContext::motor_frequency`]).
-pub(crate) fn motor_frequency(drive: &geardyn::dynamics::Drive, inertia: f64) -> f64 {
-    match *drive {
-        geardyn::dynamics::Drive::Motor { rated_torque, rated_speed, slip } => {
-            geardyn::dynamics::drive::motor_line_slope(rated_torque, rated_speed, slip).abs()
-                / inertia
-                / std::f64::consts::TAU
-        }
-        _ => 0.0,
     }
 }

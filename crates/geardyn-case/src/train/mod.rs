@@ -114,11 +114,7 @@ pub fn prepare_train(loaded: &LoadedCase) -> CaseResult<PreparedTrain> {
         mesh_frequency: top_mesh_frequency.max(mesh_frequency(geometries[0].pair.pinion.teeth, first.speed)),
         natural_frequency: top_natural / std::f64::consts::TAU,
         profile_end: None,
-        // The inertia the drive turns: every coordinate's reflected through its speed ratio.
-        motor_frequency: crate::pipeline::motor_frequency(
-            &model.drive,
-            model.inertia.iter().zip(&model.speed_ratio).map(|(j, r)| j * r * r).sum(),
-        ),
+        motor_frequency: model.drive.motor_pull_back_rate(model.reflected_inertia()) / std::f64::consts::TAU,
     };
     let run = run_options(&case.simulation, &ctx)?;
     let mut prepared = PreparedTrain { case: case.clone(), model, geometries, run, sensor: None };

@@ -142,6 +142,18 @@ impl Drive {
         }
     }
 
+    /// The rate b/J (1/s) at which a motor pulls a speed deviation of the rigid-body rotation
+    /// of inertia `inertia` (kg m²) back, b the slope of its torque line
+    /// ([`motor_line_slope`]); 0 for the other drives.
+    pub fn motor_pull_back_rate(&self, inertia: f64) -> f64 {
+        match *self {
+            Drive::Motor { rated_torque, rated_speed, slip } => {
+                motor_line_slope(rated_torque, rated_speed, slip).abs() / inertia
+            }
+            _ => 0.0,
+        }
+    }
+
     /// The nominal pinion torque: the mean of `Torque`, the rated torque of `Motor`, 0 for
     /// `Speed` (N m).
     pub fn nominal_torque(&self) -> f64 {
@@ -203,8 +215,16 @@ impl Drive {
 /// rotation (ω2 = ω1 rb1/rb2). Returns the weights [w1, w2] with ω_c = w1 ω1 + w2 ω2.
 pub fn rigid_body_speed_weights(inertia: [f64; 2], base_radius: [f64; 2]) -> [f64; 2] {
     let ratio = base_radius[0] / base_radius[1];
-    let reflected = inertia[0] + inertia[1] * ratio * ratio;
+    let reflected = reflected_inertia(inertia, base_radius);
     [inertia[0] / reflected, inertia[1] * ratio / reflected]
+}
+
+/// The pair's inertia reflected to the pinion, J1 + J2 (rb1/rb2)² (kg m²): the inertia of the
+/// rigid-body rotation the drive turns.
+#[inline]
+pub fn reflected_inertia(inertia: [f64; 2], base_radius: [f64; 2]) -> f64 {
+    let ratio = base_radius[0] / base_radius[1];
+    inertia[0] + inertia[1] * ratio * ratio
 }
 
 /// ω_c = w1 ω1 + w2 ω2 with the weights of [`rigid_body_speed_weights`], rad/s.

@@ -27,7 +27,7 @@ use crate::stiffness::{curve::BOUNDARY_TOL, Contact, Contacts, MeshStiffness};
 
 use super::contact::ContactMode;
 use super::damping::Damping;
-use super::drive::{rigid_body_speed_weights, Drive, Load};
+use super::drive::{motor_line_slope, reflected_inertia, rigid_body_speed_weights, Drive, Load};
 use super::mesh_element::{MeshElement, MeshMotion, PairForces};
 use super::mesh_states::{self, MeshHost};
 use super::mode::{MeshMode, ModePair, Sliding};
@@ -105,7 +105,7 @@ impl Coefficients {
             Drive::Motor { rated_torque, rated_speed, slip } => {
                 let synchronous = rated_speed / (1.0 - slip);
                 let [w1, w2] = rigid_body_speed_weights(m.inertia, m.base_radius);
-                Some([synchronous, rated_torque / (synchronous - rated_speed), w1, w2])
+                Some([synchronous, motor_line_slope(rated_torque, rated_speed, slip), w1, w2])
             }
             _ => None,
         };
@@ -168,6 +168,11 @@ impl TorsionalModel {
     /// Angular resolution of the stiffness's boundaries, BOUNDARY_TOL·φ_p, rad.
     pub(crate) fn boundary_angle(&self) -> f64 {
         BOUNDARY_TOL * self.mesh.kinematics.angular_pitch
+    }
+
+    /// The inertia of the rigid-body rotation the drive turns, J1 + J2 (rb1/rb2)², kg m².
+    pub fn reflected_inertia(&self) -> f64 {
+        reflected_inertia(self.inertia, self.base_radius)
     }
 
     /// Natural frequency of the mesh mode √(k̄/m_e), rad/s.

@@ -4,7 +4,7 @@
 
 use crate::error::{Error, Result};
 
-use super::super::drive::{Drive, Load};
+use super::super::drive::{motor_line_slope, Drive, Load};
 use super::super::TorsionalModel;
 use super::{state_capacity, Link, TrainMesh, TrainModel, TrainShaft, MAX_TRAIN_MESHES};
 
@@ -282,7 +282,7 @@ impl TrainModel {
                 let synchronous = rated_speed / (1.0 - slip);
                 Some((
                     synchronous,
-                    rated_torque / (synchronous - rated_speed),
+                    motor_line_slope(rated_torque, rated_speed, slip),
                     rigid_body_weights(&inertia, &speed_ratio),
                 ))
             }
@@ -340,8 +340,14 @@ impl TrainModel {
 /// the speeds onto the rigid-body mode, the speed a motor behind a coupling sees (see
 /// [`Drive::Motor`]); for a pair this is `drive::rigid_body_speed_weights`.
 pub(crate) fn rigid_body_weights(inertia: &[f64], speed_ratio: &[f64]) -> Vec<f64> {
-    let reflected: f64 = inertia.iter().zip(speed_ratio).map(|(j, r)| j * r * r).sum();
+    let reflected = reflected_inertia(inertia, speed_ratio);
     inertia.iter().zip(speed_ratio).map(|(j, r)| j * r / reflected).collect()
+}
+
+/// The train's inertia reflected to the drive coordinate, Σ J_i (ω_i/ω_d)², kg m²: the inertia
+/// of the rigid-body rotation the drive turns.
+pub(crate) fn reflected_inertia(inertia: &[f64], speed_ratio: &[f64]) -> f64 {
+    inertia.iter().zip(speed_ratio).map(|(j, r)| j * r * r).sum()
 }
 
 fn loop_error(key: &str, name: &str) -> Error {

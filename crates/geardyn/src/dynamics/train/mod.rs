@@ -152,6 +152,11 @@ impl TrainModel {
         self.speed_ratio.iter().map(|r| r * self.nominal_speed).collect()
     }
 
+    /// The inertia of the rigid-body rotation the drive turns, Σ J_i (ω_i/ω_d)², kg m².
+    pub fn reflected_inertia(&self) -> f64 {
+        build::reflected_inertia(&self.inertia, &self.speed_ratio)
+    }
+
     /// The overall ratio ω_drive/ω_load.
     pub fn overall_ratio(&self) -> f64 {
         1.0 / self.speed_ratio[self.load_coordinate]
