@@ -682,9 +682,14 @@ pub(crate) fn analyse_sensor_record(
 
 /// The analysis of a run with `[analysis] enabled = false`: the settings, no indicators.
 pub fn skipped_analysis(p: &Prepared) -> CaseResult<RunAnalysis> {
-    let mut summary = settings(&p.case.analysis, p)?;
+    Ok(skipped(settings(&p.case.analysis, p)?))
+}
+
+/// An analysis of `summary`'s settings that `[analysis] enabled = false` skipped (a pair's or
+/// a train's).
+pub(crate) fn skipped(mut summary: AnalysisSummary) -> RunAnalysis {
     summary.warnings.push("indicators omitted: [analysis] enabled = false".into());
-    Ok(RunAnalysis::without_indicators(summary))
+    RunAnalysis::without_indicators(summary)
 }
 
 /// The settings of `case` for `prepared`: a shortcut used by `simulate`.

@@ -337,9 +337,7 @@ pub const SUMMARY_COLUMNS: &[&str] = &[
 impl Summary {
     /// The values of [`SUMMARY_COLUMNS`], in that order, read from the typed summary.
     pub fn scalars(&self) -> Vec<(&'static str, Option<f64>)> {
-        let [rms, peak, crest, kurtosis, fm0, fm4, m6a, m8a, na4, energy] =
-            indicator_values(self.indicators.as_ref());
-        let values = [
+        let head = [
             Some(self.dte_m.mean),
             Some(self.dte_m.rms),
             Some(self.dte_m.peak_to_peak),
@@ -349,22 +347,16 @@ impl Summary {
             self.dynamic_factor,
             Some(self.stiffness.mean_n_per_m),
             Some(self.stiffness.max_reduction_percent),
-            rms,
-            peak,
-            crest,
-            kurtosis,
-            fm0,
-            fm4,
-            m6a,
-            m8a,
-            na4,
-            energy,
-            Some(self.solver.stats.steps as f64),
-            Some(self.solver.stats.rejected_steps as f64),
-            Some(self.solver.stats.rhs_calls as f64),
-            Some(self.solver.stats.events as f64),
+        ];
+        let stats = &self.solver.stats;
+        let tail = [
+            Some(stats.steps as f64),
+            Some(stats.rejected_steps as f64),
+            Some(stats.rhs_calls as f64),
+            Some(stats.events as f64),
             Some(self.run.natural_frequency_hz),
         ];
+        let values = head.into_iter().chain(indicator_values(self.indicators.as_ref())).chain(tail);
         SUMMARY_COLUMNS.iter().copied().zip(values).collect()
     }
 }

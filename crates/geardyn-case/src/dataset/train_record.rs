@@ -122,7 +122,8 @@ pub(crate) fn measure_train(
             let n = noisy_sensor(prepared.sensor.as_ref(), sensor, r);
             let sensed = Instant::now();
             if *analyse {
-                let analysis = analyse_train_sensor(prepared, &n.measured)?;
+                let (settings, _) = train_analysis_settings(prepared, &prepared.case.analysis)?;
+                let analysis = analyse_train_sensor(settings, &n.measured)?;
                 summary.indicators = analysis.indicators;
                 summary.analysis = analysis.summary;
             }

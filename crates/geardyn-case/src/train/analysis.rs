@@ -16,7 +16,7 @@
 
 use std::f64::consts::TAU;
 
-use super::run::train_channels;
+use super::run::{train_channels, MESH_CHANNELS, WHEEL_CHANNELS};
 use super::PreparedTrain;
 use crate::analysis::RunAnalyzer;
 use crate::analysis::{
@@ -76,14 +76,11 @@ pub fn train_analysis_settings(
         )
         .into());
     };
-    let signal_mesh = model.meshes.iter().position(|m| {
-        ["dte_{}_m", "dte_rate_{}_m_s", "k_{}_n_per_m", "mesh_force_{}_n", "pairs_{}"]
-            .iter()
-            .any(|pattern| pattern.replace("{}", &m.name) == column)
-    });
-    let column_wheel = model.wheel_names.iter().find(|w| {
-        ["theta_{}_rad", "omega_{}_rad_s", "alpha_{}_rad_s2"].iter().any(|p| p.replace("{}", w) == column)
-    });
+    let named = |(pattern, _, _): &(&str, &str, &str), name: &str| pattern.replace("{}", name);
+    let signal_mesh =
+        model.meshes.iter().position(|m| MESH_CHANNELS.iter().any(|c| named(c, &m.name) == column));
+    let column_wheel =
+        model.wheel_names.iter().find(|w| WHEEL_CHANNELS.iter().any(|c| named(c, w.as_str()) == column));
     let wheel = followed_wheel(p, section.wheel.as_deref(), signal_mesh, column_wheel)?;
     // The mesh that sets the teeth: the signal's, if the wheel is in it, else the wheel's first.
     let in_mesh = |m: usize| model.meshes[m].wheels.iter().position(|w| *w == wheel);
@@ -103,12 +100,17 @@ pub fn train_analysis_settings(
     // The pitch-point angle of a tooth of the mesh's driving wheel (the pair's pinion).
     let faulty_tooth_angle_deg =
         faulty_tooth.filter(|_| role == 0).map(|t| pitch_point_angle(kin, t).to_degrees());
-    let (theta, omega) = (format!("theta_{wheel}_rad"), format!("omega_{wheel}_rad_s"));
+    let (theta, omega) = (named(&WHEEL_CHANNELS[0], &wheel), named(&WHEEL_CHANNELS[1], &wheel));
+    // A mesh's DTE has its exact rate (the next of MESH_CHANNELS).
+    let rate = signal_mesh
+        .map(|m| &model.meshes[m].name)
+        .filter(|name| named(&MESH_CHANNELS[0], name) == column)
+        .and_then(|name| position(&named(&MESH_CHANNELS[1], name)));
     let track = TrainTrack {
         theta: position(&theta).unwrap_or(0),
         omega: position(&omega).unwrap_or(0),
         value,
-        rate: column.strip_prefix("dte_").and_then(|rest| position(&format!("dte_rate_{rest}_s"))),
+        rate,
     };
     let resampling = match track.rate {
         Some(_) => format!("cubic Hermite of ({column}, its rate) against ({theta}, {omega})"),
@@ -192,16 +194,6 @@ pub struct TrainAnalyzer {
 }
 
 impl TrainAnalyzer {
-    /// The analyzer of a record of `samples` rows (None when `[analysis] enabled = false`, or
-    /// for the sensor's record, analysed after the run: [`analyse_train_sensor`]).
-    pub fn new(p: &PreparedTrain, samples: usize) -> CaseResult<Option<TrainAnalyzer>> {
-        let (summary, track) = train_analysis_settings(p, &p.case.analysis)?;
-        if !p.case.analysis.enabled || p.case.analysis.signal.is_sensor() {
-            return Ok(None);
-        }
-        TrainAnalyzer::with_settings(summary, track, samples).map(Some)
-    }
-
     /// The analyzer of given settings (a data set's record: its own noise and window).
     pub fn with_settings(
         summary: AnalysisSummary,
@@ -223,22 +215,23 @@ impl TrainAnalyzer {
 
     /// Adds one row ([`super::train_row`]).
     pub fn push(&mut self, row: &[f64]) {
-        let t = self.track;
-        match t.rate {
-            Some(r) => self.analyzer.push(row[t.theta], row[t.omega], row[t.value], row[r]),
-            None => self.differenced.push(&mut self.analyzer, row[t.theta], row[t.omega], row[t.value]),
-        }
+        self.push_from(|c| row[c]);
     }
 
     /// Adds every sample of a recorded run (one vector per column, [`super::train_channels`]).
     pub fn push_columns(&mut self, columns: &[Vec<f64>]) {
+        let samples = columns[self.track.value].len();
+        (0..samples).for_each(|i| self.push_from(|c| columns[c][i]));
+    }
+
+    /// Adds one sample whose column c is `value(c)`.
+    #[inline]
+    fn push_from(&mut self, value: impl Fn(usize) -> f64) {
         let t = self.track;
-        let (theta, omega, value) = (&columns[t.theta], &columns[t.omega], &columns[t.value]);
-        for i in 0..value.len() {
-            match t.rate {
-                Some(r) => self.analyzer.push(theta[i], omega[i], value[i], columns[r][i]),
-                None => self.differenced.push(&mut self.analyzer, theta[i], omega[i], value[i]),
-            }
+        let (theta, omega, v) = (value(t.theta), value(t.omega), value(t.value));
+        match t.rate {
+            Some(r) => self.analyzer.push(theta, omega, v, value(r)),
+            None => self.differenced.push(&mut self.analyzer, theta, omega, v),
         }
     }
 
@@ -249,24 +242,10 @@ impl TrainAnalyzer {
     }
 }
 
-/// The analysis summary of a train run that was not analysed (`[analysis] enabled = false`).
-pub fn skipped_train_analysis(p: &PreparedTrain) -> CaseResult<AnalysisSummary> {
-    let (mut summary, _) = train_analysis_settings(p, &p.case.analysis)?;
-    summary.warnings.push("indicators omitted: [analysis] enabled = false".into());
-    Ok(summary)
-}
-
-/// The followed wheel's θ and ω columns of a train's row (what a sensor records beside its
-/// signal, for the order tracking of its record).
-pub fn followed_rotation(p: &PreparedTrain) -> CaseResult<(usize, usize)> {
-    let (_, track) = train_analysis_settings(p, &p.case.analysis)?;
-    Ok((track.theta, track.omega))
-}
-
-/// The analysis of a train's `[sensor]` record (`[analysis] signal = "sensor"`): tracked on the
-/// followed wheel's rotation at the sensor's samples.
-pub fn analyse_train_sensor(p: &PreparedTrain, s: &SensorRun) -> CaseResult<RunAnalysis> {
-    let (summary, _) = train_analysis_settings(p, &p.case.analysis)?;
-    let wheel = summary.wheel.clone().unwrap_or_default();
-    analyse_sensor_record(summary, s, &format!("(theta_{wheel}_rad, omega_{wheel}_rad_s)"))
+/// The analysis of a train's `[sensor]` record (`[analysis] signal = "sensor"`) with its run's
+/// settings ([`train_analysis_settings`]): tracked on the followed wheel's rotation at the
+/// sensor's samples.
+pub fn analyse_train_sensor(settings: AnalysisSummary, s: &SensorRun) -> CaseResult<RunAnalysis> {
+    let wheel = settings.wheel.clone().unwrap_or_default();
+    analyse_sensor_record(settings, s, &format!("(theta_{wheel}_rad, omega_{wheel}_rad_s)"))
 }

@@ -5,13 +5,30 @@ use geardyn::dynamics::{simulate_train, TrainSample};
 use geardyn::solver::SolverStats;
 use serde::Serialize;
 
-use super::analysis::{analyse_train_sensor, followed_rotation, skipped_train_analysis, TrainAnalyzer};
+use super::analysis::{analyse_train_sensor, train_analysis_settings, TrainAnalyzer};
 use super::PreparedTrain;
-use crate::analysis::AnalysisSummary;
+use crate::analysis::{skipped, AnalysisSummary};
 use crate::channels::Channel;
 use crate::error::{CaseError, CaseResult};
 use crate::sensor::{SensorRun, SensorSummary, StreamingSensor};
 use crate::summary::{DteStats, ForceStats, Running};
+
+/// A train's per-wheel columns: (name with `{}` for the wheel's name, unit, meaning).
+pub(crate) const WHEEL_CHANNELS: [(&str, &str, &str); 3] = [
+    ("theta_{}_rad", "rad", "wheel angle, in its driven sense"),
+    ("omega_{}_rad_s", "rad/s", "wheel speed"),
+    ("alpha_{}_rad_s2", "rad/s^2", "wheel angular acceleration"),
+];
+
+/// A train's per-mesh columns: (name with `{}` for the mesh's name, unit, meaning); the first
+/// is the DTE, the second its rate.
+pub(crate) const MESH_CHANNELS: [(&str, &str, &str); 5] = [
+    ("dte_{}_m", "m", "the mesh's dynamic transmission error rb_a θ_a − rb_b θ_b − e"),
+    ("dte_rate_{}_m_s", "m/s", "rate of the mesh's DTE"),
+    ("k_{}_n_per_m", "N/m", "the mesh's stiffness"),
+    ("mesh_force_{}_n", "N", "the mesh's force Σ N_j"),
+    ("pairs_{}", "1", "tooth pairs of the mesh on its path of contact"),
+];
 
 /// The columns of a train's time series, in order.
 pub fn train_channels(p: &PreparedTrain) -> Vec<Channel> {
@@ -21,25 +38,14 @@ pub fn train_channels(p: &PreparedTrain) -> Vec<Channel> {
         unit: "s",
         description: "time since the start, settling included",
     }];
-    let wheel = |pattern: &str, w: &str| pattern.replace("{w}", w);
-    for (pattern, unit, description) in [
-        ("theta_{w}_rad", "rad", "wheel angle, in its driven sense"),
-        ("omega_{w}_rad_s", "rad/s", "wheel speed"),
-        ("alpha_{w}_rad_s2", "rad/s^2", "wheel angular acceleration"),
-    ] {
+    for (pattern, unit, description) in WHEEL_CHANNELS {
         for w in &m.wheel_names {
-            out.push(Channel { name: wheel(pattern, w), unit, description });
+            out.push(Channel { name: pattern.replace("{}", w), unit, description });
         }
     }
     for mesh in &m.meshes {
-        for (pattern, unit, description) in [
-            ("dte_{w}_m", "m", "the mesh's dynamic transmission error rb_a θ_a − rb_b θ_b − e"),
-            ("dte_rate_{w}_m_s", "m/s", "rate of the mesh's DTE"),
-            ("k_{w}_n_per_m", "N/m", "the mesh's stiffness"),
-            ("mesh_force_{w}_n", "N", "the mesh's force Σ N_j"),
-            ("pairs_{w}", "1", "tooth pairs of the mesh on its path of contact"),
-        ] {
-            out.push(Channel { name: wheel(pattern, &mesh.name), unit, description });
+        for (pattern, unit, description) in MESH_CHANNELS {
+            out.push(Channel { name: pattern.replace("{}", &mesh.name), unit, description });
         }
     }
     out.push(Channel { name: "drive_torque_nm".into(), unit: "N m", description: "drive torque" });
@@ -163,10 +169,17 @@ pub fn simulate_train_observed<E>(
     let mut samples = 0u64;
     let mut failure = None;
     let expected = p.run.grid().map(|g| g.count as usize).unwrap_or(0);
-    let mut analyzer = TrainAnalyzer::new(p, expected).map_err(Err)?;
+    let section = &p.case.analysis;
+    let (settings, track) = train_analysis_settings(p, section).map_err(Err)?;
+    // The analysis streams with the run, except of the sensor's record (after the run) and
+    // when `[analysis] enabled = false`.
+    let streamed = section.enabled && !section.signal.is_sensor();
+    let mut analyzer = streamed
+        .then(|| TrainAnalyzer::with_settings(settings.clone(), track, expected))
+        .transpose()
+        .map_err(Err)?;
     let mut sensor =
         p.sensor.as_ref().map(|s| StreamingSensor::new(s, p.run.sample_rate)).transpose().map_err(Err)?;
-    let (theta, omega) = followed_rotation(p).map_err(Err)?;
     let mut row = Vec::new();
     let stats = simulate_train(model, &p.run, |s: &TrainSample| {
         for (m, mesh) in s.meshes.iter().enumerate() {
@@ -180,7 +193,7 @@ pub fn simulate_train_observed<E>(
             a.push(&row);
         }
         if let Some(sensor) = &mut sensor {
-            sensor.push(s.t, row[theta], row[omega], &row);
+            sensor.push(s.t, row[track.theta], row[track.omega], &row);
         }
         samples += 1;
         match observe(s) {
@@ -201,11 +214,11 @@ pub fn simulate_train_observed<E>(
             let done = a.finish();
             (done.indicators, done.summary)
         }
-        (None, Some(s)) if p.case.analysis.enabled => {
-            let done = analyse_train_sensor(p, s).map_err(Err)?;
+        (None, Some(s)) if section.enabled => {
+            let done = analyse_train_sensor(settings, s).map_err(Err)?;
             (done.indicators, done.summary)
         }
-        (None, _) => (None, skipped_train_analysis(p).map_err(Err)?),
+        (None, _) => (None, skipped(settings).summary),
     };
     let meshes = model
         .meshes
