@@ -15,8 +15,8 @@ use crate::error::CaseResult;
 use crate::load::LoadedCase;
 use crate::sensor::SensorRun;
 use crate::train::{
-    analyse_train_sensor, prepare_train, simulate_train_observed, train_analysis_settings, train_channels,
-    train_row, PreparedTrain, TrainAnalyzer, TrainSummary,
+    analyse_train_sensor, prepare_train, run_train, simulate_train_columns, train_analysis_settings,
+    train_channels, PreparedTrain, TrainAnalyzer, TrainSummary,
 };
 
 /// What one integration of a train's physical case gives its records.
@@ -67,16 +67,10 @@ pub(crate) fn integrate_train(
     if !sensor && index.is_none() {
         return Err(unknown_channel(channel, &channels).into());
     }
-    let mut columns: Vec<Vec<f64>> = if sensor { Vec::new() } else { vec![Vec::new(); channels.len()] };
-    let mut row = Vec::new();
-    let run = simulate_train_observed(&prepared, |s| -> Result<(), ()> {
-        if !sensor {
-            train_row(&prepared, s, &mut row);
-            columns.iter_mut().zip(&row).for_each(|(c, v)| c.push(*v));
-        }
-        Ok(())
-    })
-    .map_err(|e| e.err().unwrap_or(crate::error::CaseError::Usage("the run stopped".into())))?;
+    let (run, columns) = match sensor {
+        true => (run_train(&prepared)?, Vec::new()),
+        false => simulate_train_columns(&prepared)?,
+    };
     let signal = match (run.sensor, index) {
         (Some(record), _) if sensor => TrainSignal::Sensor(record),
         (_, index) => TrainSignal::Column { columns, index: index.unwrap_or(0) },

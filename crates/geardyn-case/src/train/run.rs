@@ -266,6 +266,11 @@ pub fn simulate_train_observed<E>(
 /// Runs a prepared train and keeps every channel in memory, one vector per column of
 /// [`train_channels`] (tests, Python).
 pub fn simulate_train_recorded(p: &PreparedTrain) -> CaseResult<(TrainSummary, Vec<Vec<f64>>)> {
+    simulate_train_columns(p).map(|(run, columns)| (run.summary, columns))
+}
+
+/// [`simulate_train_recorded`] with the whole run (its sensor's record too).
+pub fn simulate_train_columns(p: &PreparedTrain) -> CaseResult<(TrainRun, Vec<Vec<f64>>)> {
     let count = p.run.grid().map(|g| g.count as usize).unwrap_or(0);
     let mut columns: Vec<Vec<f64>> = train_channels(p).iter().map(|_| Vec::with_capacity(count)).collect();
     let mut row = Vec::new();
@@ -276,8 +281,18 @@ pub fn simulate_train_recorded(p: &PreparedTrain) -> CaseResult<(TrainSummary, V
         }
         Ok(())
     })
-    .map_err(|e| e.err().unwrap_or(CaseError::Usage("the run stopped".into())))?;
-    Ok((run.summary, columns))
+    .map_err(stopped)?;
+    Ok((run, columns))
+}
+
+/// Runs a prepared train keeping no samples (a sweep's row, a sensor's record).
+pub fn run_train(p: &PreparedTrain) -> CaseResult<TrainRun> {
+    simulate_train_observed(p, |_| Ok::<(), ()>(())).map_err(stopped)
+}
+
+/// The error of a run whose observer cannot fail: the model's.
+fn stopped(e: Result<(), CaseError>) -> CaseError {
+    e.err().unwrap_or(CaseError::Usage("the run stopped".into()))
 }
 
 /// The statistics of each mesh in a sweep's `results.csv`: `meshes.<name>.<stat>` (SPEC §5.5).
@@ -344,9 +359,6 @@ impl TrainSummary {
 /// A train case's sweep row: simulated as `simulate` would, without its time series.
 pub fn train_summary_row(case: &crate::load::LoadedCase) -> Result<Vec<(String, f64)>, String> {
     let p = super::prepare_train(case).map_err(|e| e.to_string())?;
-    let run = simulate_train_observed(&p, |_| Ok::<(), ()>(())).map_err(|e| match e {
-        Ok(()) => "the run stopped".to_string(),
-        Err(e) => e.to_string(),
-    })?;
+    let run = run_train(&p).map_err(|e| e.to_string())?;
     Ok(run.summary.scalars().into_iter().filter_map(|(c, v)| Some((c, v?))).collect())
 }
