@@ -44,11 +44,7 @@ pub fn run(path: &Path, overrides: &[String], args: &SimulateArgs) -> CliResult<
         summary.run.samples,
         summary.run.columns.len(),
         if args.npy { ", timeseries.npy" } else { "" },
-        match &summary.sensor {
-            Some(s) =>
-                format!(", sensor.csv ({} rows of {} at {} Hz)", s.samples, s.signal, s.sample_rate_hz),
-            None => String::new(),
-        },
+        sensor_note(summary.sensor.as_ref()),
         if args.plot { ", pictures response.png, spectrum.png, tsa.png (and .svg)" } else { "" },
     );
     text.push_str(&format!("solver {}: {}\n", summary.solver.method, summary.solver.stats));
@@ -149,6 +145,14 @@ fn write_outputs(p: &Prepared, args: &SimulateArgs) -> CliResult<Summary> {
         analysis_plots(&mut run.analysis, &natural_frequencies(p), &args.out)?;
     }
     Ok(run.summary)
+}
+
+/// `, sensor.csv (N rows of <signal> at <rate> Hz)` for the list of files written (empty
+/// without a sensor).
+pub(super) fn sensor_note(sensor: Option<&geardyn_case::sensor::SensorSummary>) -> String {
+    sensor.map_or(String::new(), |s| {
+        format!(", sensor.csv ({} rows of {} at {} Hz)", s.samples, s.signal, s.sample_rate_hz)
+    })
 }
 
 /// DIR/sensor.csv: the `[sensor]` record, columns `t_s` and the channel the sensor saw (its

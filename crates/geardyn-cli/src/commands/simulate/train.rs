@@ -31,10 +31,7 @@ pub fn run(path: &std::path::Path, loaded: &LoadedCase, args: &SimulateArgs) -> 
         summary.run.samples,
         summary.run.columns.len(),
         if args.npy { ", timeseries.npy" } else { "" },
-        match &summary.sensor {
-            Some(s) => format!(", sensor.csv ({} rows of {} at {} Hz)", s.samples, s.signal, s.sample_rate_hz),
-            None => String::new(),
-        },
+        super::sensor_note(summary.sensor.as_ref()),
         if args.plot { ", pictures response.png, spectrum.png (and .svg)" } else { "" },
     );
     text.push_str(&format!("solver {}\n", summary.solver));
