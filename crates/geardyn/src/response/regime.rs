@@ -3,6 +3,8 @@
 //! flanks always in contact (δ ≥ 0 throughout), contact loss without back-flank contact
 //! (min δ < 0, min δ > −j), or back-flank contact (min δ ≤ −j).
 
+use crate::dynamics::contact::ContactMode;
+
 /// The regime of one periodic solution.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Regime {
@@ -16,14 +18,14 @@ pub enum Regime {
 
 impl Regime {
     /// The regime of the smallest deflection min δ over a period for total backlash j (same
-    /// units): no impact for min δ ≥ 0, double-sided for j > 0 and min δ ≤ −j, else single-sided.
+    /// units): the flanks that deflection reaches ([`ContactMode::of`]) — no impact for
+    /// min δ ≥ 0 (drive flanks), double-sided for j > 0 and min δ ≤ −j (back flanks), else
+    /// single-sided (apart).
     pub fn of_minimum(min_deflection: f64, backlash: f64) -> Regime {
-        if min_deflection >= 0.0 {
-            Regime::NoImpact
-        } else if backlash > 0.0 && min_deflection <= -backlash {
-            Regime::DoubleSided
-        } else {
-            Regime::SingleSided
+        match ContactMode::of(min_deflection, backlash) {
+            ContactMode::Drive => Regime::NoImpact,
+            ContactMode::Separated => Regime::SingleSided,
+            ContactMode::Back => Regime::DoubleSided,
         }
     }
 
